@@ -97,13 +97,14 @@ Status run_bench_solve(const std::vector<std::string>& args, std::ostream& out) 
   if (Status s = solve_into(*mdp, w, {}, workspace, solution, /*warm=*/false); !s) return s;
   struct {
     double seconds, reward, evaluation, improvement;
-    int iterations;
+    int iterations, incremental;
     int64_t processed;
   } const cold{solution.seconds,
                solution.reward_seconds,
                solution.evaluation_seconds,
                solution.improvement_seconds,
                solution.iterations,
+               solution.incremental_evaluations,
                solution.states_processed};
   // States whose Q-values the sweeps read, in full sweeps (the rest were settled by bounds).
   auto full_sweeps = [&](int64_t processed) {
@@ -133,12 +134,14 @@ Status run_bench_solve(const std::vector<std::string>& args, std::ostream& out) 
       << ", \"solve_seconds\": " << json_number(cold.seconds)
       << ", \"solve_iterations\": " << cold.iterations
       << ", \"solve_full_sweeps\": " << json_number(full_sweeps(cold.processed))
+      << ", \"solve_incremental_evaluations\": " << cold.incremental
       << ", \"solve_reward_seconds\": " << json_number(cold.reward)
       << ", \"solve_evaluation_seconds\": " << json_number(cold.evaluation)
       << ", \"solve_improvement_seconds\": " << json_number(cold.improvement)
       << ", \"resolve_seconds\": " << json_number(solution.seconds)
       << ", \"resolve_iterations\": " << solution.iterations
       << ", \"resolve_full_sweeps\": " << json_number(full_sweeps(solution.states_processed))
+      << ", \"resolve_incremental_evaluations\": " << solution.incremental_evaluations
       << ", \"bandwidth_gb_per_s\": " << json_number(bandwidth / 1e9)
       << ", \"bound_seconds\": " << json_number(bound_seconds)
       << ", \"ratio\": " << json_number(cold.seconds / bound_seconds)

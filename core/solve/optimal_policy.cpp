@@ -112,44 +112,48 @@ inline uint32_t float_bits_above(double x) {
 // how much the sweep itself raised the state's value (rounded up), from which evaluate_gathered
 // recovers the value at the start of the sweep to classify the growth. (Every indegree is zero
 // after an evaluation, so skipped states read as not raised.)
+//
+// A late sweep (`late`, with classes) prepares an incremental evaluation (evaluate_switched):
+// it raises only the values of the states that switch, so every other value stays the last
+// evaluation's exact one, marks the switched states in eval.marks, and keeps eval.order intact.
+// (It gives up the Gauss-Seidel raises of states that keep their action, which matter little
+// once few states switch.)
 // Returns the number of switched states; adds the number of processed states to *processed.
 int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& policy,
                 EvaluationWorkspace& eval, int32_t* tie_choice, const std::vector<int>& priority,
-                const ValueGrowth& growth, const uint8_t* classes, float* slack,
+                const ValueGrowth& growth, const uint8_t* classes, float* slack, bool late,
                 int64_t* processed) {
+  assert(!late || classes != nullptr);
   const double gamma = mdp.gamma();
   const uint64_t* offsets = mdp.row_offsets().data();
   const StateId* next = mdp.next_states().data();
   EvaluationWorkspace::Node* node = eval.nodes.data();
-  // The states to process, listed per worker's range within its own part of the evaluation's
-  // scratch order array (idle between evaluations). Listing first and processing the list
-  // after keeps the unpredictable skip decision out of the loop that gathers values: a
-  // mispredicted branch there would throw away the value loads in flight.
+  uint8_t* mark = eval.marks.data();
+  // Except in a late sweep, the states to process are listed per worker's range within its own
+  // part of the evaluation's order array (so the next evaluation must be a full one). Listing
+  // first and processing the list after keeps the unpredictable skip decision out of the loop
+  // that gathers values: a mispredicted branch there would throw away the value loads in
+  // flight. A late sweep processes so few states that the branch is predictable.
   StateId* work = eval.order.data();
+  if (classes != nullptr && !late) eval.has_order = false;
   std::atomic<int64_t> changed{0}, looked_at{0};
   parallel_for(0, mdp.num_states(), [&](int64_t b, int64_t e) {
-    int64_t count = 0;
-    if (classes == nullptr) {
-      for (int64_t s = b; s < e; ++s) work[b + count++] = static_cast<StateId>(s);
-    } else {
-      for (int64_t s = b; s < e; ++s) {
-        uint8_t top = 0;
-        for (uint64_t edge = offsets[s]; edge < offsets[s + 1]; ++edge) {
-          top = std::max(top, classes[next[edge]]);
-        }
-        const double bound = static_cast<double>(slack[s]) - gamma * growth.bound(top);
-        const bool skip = bound > tol;
-        slack[s] = skip ? float_below(bound) : slack[s];
-        work[b + count] = static_cast<StateId>(s);
-        count += !skip;
+    // Lowers slack[s] by its successors' growth bound; true when s is skipped.
+    auto settled = [&](int64_t s) {
+      uint8_t top = 0;
+      for (uint64_t edge = offsets[s]; edge < offsets[s + 1]; ++edge) {
+        top = std::max(top, classes[next[edge]]);
       }
-    }
-    int64_t local = 0;
+      const double bound = static_cast<double>(slack[s]) - gamma * growth.bound(top);
+      const bool skip = bound > tol;
+      slack[s] = skip ? float_below(bound) : slack[s];
+      return skip;
+    };
+    int64_t local = 0, count = 0;
     auto value = [v](StateId s) {
       return std::atomic_ref<double>(v[s]).load(std::memory_order_relaxed);
     };
-    for (int64_t i = b; i < b + count; ++i) {
-      const StateId s = work[i];
+    auto process = [&](StateId s) {
       const uint64_t first = offsets[s], last = offsets[s + 1];
       uint64_t chosen = first + static_cast<uint64_t>(policy[s]);
       const double old = v[s];
@@ -170,7 +174,7 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
       // Early sweeps switch half the states at random: selects again.
       const bool switches = other > current + tol;
       chosen = switches ? best_edge : chosen;
-      const double updated = switches ? best : current;
+      const double updated = switches ? best : late ? old : current;
       const double margin = current - other;
       policy[s] = static_cast<int32_t>(chosen - first);
       slack[s] = switches ? 0.0f : float_below(margin);
@@ -184,6 +188,23 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
       node[s].reward = r[chosen];
       node[s].succ = next[chosen];
       node[s].indegree = float_bits_above(std::max(updated - old, 0.0));
+      if (late) mark[s] = switches;
+    };
+    if (classes == nullptr) {
+      for (int64_t s = b; s < e; ++s) process(static_cast<StateId>(s));
+      count = e - b;
+    } else if (late) {
+      for (int64_t s = b; s < e; ++s) {
+        if (settled(s)) continue;
+        process(static_cast<StateId>(s));
+        ++count;
+      }
+    } else {
+      for (int64_t s = b; s < e; ++s) {
+        work[b + count] = static_cast<StateId>(s);
+        count += !settled(s);
+      }
+      for (int64_t i = b; i < b + count; ++i) process(work[i]);
     }
     changed += local;
     looked_at += count;
@@ -223,6 +244,7 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   solution.values.resize(n);
   solution.evaluation_seconds = solution.improvement_seconds = 0.0;
   solution.states_processed = 0;
+  solution.incremental_evaluations = 0;
 
   auto t = Clock::now();
   ws.prepare(mdp);
@@ -243,6 +265,10 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   // left out until a sweep switches fewer than a quarter of them.
   const std::vector<int> priority = priority_order(params, mdp.num_features());
   const int64_t check_below = n / 4;
+  // Late sweeps (incremental evaluations after them) once a sweep switches fewer than n / 16
+  // states, which after a 1 % change of w is the second sweep; an incremental evaluation gives
+  // up when more than n / 16 states need re-valuing (one switch at a hub can reach most).
+  const int64_t late_below = n / 16, max_dirty = std::max<int64_t>(n / 16, 1);
   // Growth classes resolve down to a 256th of the tie tolerance; decreases up to 64 ulps of
   // the largest |V| are rounding (exact policy iteration never lowers a value).
   const double value_bound = max_reward / (1.0 - mdp.gamma());
@@ -255,20 +281,29 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
       return Error{"policy iteration did not converge in " + std::to_string(iterations) +
                    " sweeps (raise max_iterations)"};
     }
-    // The first sweep of a solve has no slack or classes of this w to go by.
+    // The first sweep of a solve has no slack or classes of this w to go by. Once few states
+    // switch, the sweep is late: the evaluation after it re-values only what those switches
+    // changed (unless that turns out to be too much).
     const bool check = iterations > 0 && switched < check_below;
+    const bool late = check && switched < late_below && ws.evaluation.has_order;
     ++iterations;
     t = Clock::now();
     switched =
         improve(mdp, r, solution.values.data(), tol, solution.policy, ws.evaluation,
                 ws.tie_choice.data(), priority, growth, check ? ws.growth_classes.data() : nullptr,
-                ws.slack.data(), &solution.states_processed);
+                ws.slack.data(), late, &solution.states_processed);
     solution.improvement_seconds += since(t);
     if (switched == 0) break;
     const auto te = Clock::now();
     // Growth classes only for a sweep that will check them.
-    evaluate_gathered(mdp.gamma(), solution.values, ws.evaluation,
-                      switched < check_below ? &growth : nullptr, ws.growth_classes.data());
+    const ValueGrowth* grow = switched < check_below ? &growth : nullptr;
+    if (late && evaluate_switched(mdp.gamma(), solution.values, ws.evaluation, max_dirty, grow,
+                                  ws.growth_classes.data()) >= 0) {
+      ++solution.incremental_evaluations;
+    } else {
+      evaluate_gathered(mdp.gamma(), solution.values, ws.evaluation, grow,
+                        ws.growth_classes.data());
+    }
     solution.evaluation_seconds += since(te);
   }
   // V is optimal: the tie-breaking picks are the policy.

@@ -52,6 +52,7 @@ struct Solution {
   LargeVector<double> values;        // V(s) of that policy (exact)
   int iterations = 0;                // improvement sweeps
   int64_t states_processed = 0;      // over all sweeps: states whose Q-values were read
+  int incremental_evaluations = 0;   // evaluations that re-valued only what switches changed
   double seconds = 0.0;              // whole solve, of which:
   double reward_seconds = 0.0;       //   computing w . Phi per edge
   double evaluation_seconds = 0.0;   //   exact policy evaluations

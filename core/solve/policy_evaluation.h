@@ -11,6 +11,7 @@
 // in reverse peeling order, when each one's successor is already known. Unlike following paths
 // one pointer at a time, this keeps many independent memory reads in flight.
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -21,8 +22,13 @@
 
 namespace styleirl {
 
-// Scratch arrays reused across evaluations (sized on first use). One 16-byte record per state
-// holds what the peeling and back-filling read of a state, so each costs one cache miss.
+// Arrays reused across evaluations (sized on first use). One 16-byte record per state holds
+// what the peeling and back-filling read of a state, so each costs one cache miss.
+//
+// After an evaluation, `order` describes the policy graph it evaluated, which is what lets the
+// next evaluation be incremental (evaluate_switched): order[0, peeled) is a peeling order (every
+// state before its successor), order[peeled, n) the cycles, each stored contiguously from its
+// lowest-numbered state, with their lengths in cycle_lengths.
 struct EvaluationWorkspace {
   struct Node {
     double reward;      // reward of the chosen action
@@ -30,7 +36,15 @@ struct EvaluationWorkspace {
     uint32_t indegree;  // unpeeled predecessors; 0 once the state is valued
   };
   LargeVector<Node> nodes;
-  LargeVector<StateId> order;  // peeling order
+  LargeVector<StateId> order;
+  std::vector<uint32_t> cycle_lengths;
+  int64_t peeled = 0;
+  bool has_order = false;  // order describes the last evaluation's policy graph
+  // 1 for the states that switched since the last evaluation (set by whoever switches them,
+  // for evaluate_switched), 0 for all others: every evaluation leaves all of them 0.
+  LargeVector<uint8_t> marks;
+  // Scratch of evaluate_switched, sized to the states it re-values.
+  std::vector<StateId> dirty, dirty_order, dirty_cycles;
 
   // Sizes (and touches) the arrays for an MDP of n states, so the first evaluation does not
   // pay for page faults.
@@ -51,5 +65,17 @@ void evaluate_policy(const Mdp& mdp, std::span<const double> edge_rewards, const
 // indegree is zero after an evaluation). Returns how many states grew; 0 without `growth`.
 int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWorkspace& ws,
                           const ValueGrowth* growth = nullptr, uint8_t* classes = nullptr);
+
+// evaluate_gathered for a policy that differs from the last evaluated one (ws.has_order) only
+// at the states with ws.marks[s] = 1, whose nodes hold their new action; `values` must hold the
+// last evaluation's exact values at every other state. Re-values only the states whose path
+// reaches a switched state (found in one pass over the last peeling order), with the same
+// arithmetic as a full evaluation, so the values are identical to evaluate_gathered's; classes
+// as there (all others get kNone). Gives up, changing no value, when more than max_dirty states
+// need re-valuing: returns -1, and the caller runs evaluate_gathered (marks and raises stay as
+// they were). Otherwise returns how many states grew (0 without `growth`).
+int64_t evaluate_switched(double gamma, std::span<double> values, EvaluationWorkspace& ws,
+                          int64_t max_dirty, const ValueGrowth* growth = nullptr,
+                          uint8_t* classes = nullptr);
 
 }  // namespace styleirl

@@ -317,6 +317,8 @@ TEST_CASE("sweeps skip the states their bounds settle, and the solution stays op
   w[0] += 0.01;
   REQUIRE(solve_into(*mdp, w, {}, ws, sol, true).ok());
   CHECK(sol.states_processed < 2 * n);
+  // Its late sweeps switch few states, and the evaluations after them are incremental.
+  CHECK(sol.incremental_evaluations > 0);
   CHECK(bellman_violations(*mdp, w, sol, tol * 1.1) == 0);
   Result<Solution> cold = solve(*mdp, w);
   REQUIRE(cold.ok());

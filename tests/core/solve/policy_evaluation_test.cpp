@@ -1,0 +1,147 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <vector>
+
+#include "core/mdp/random_mdp.h"
+#include "core/solve/policy_evaluation.h"
+#include "core/solve/rewards.h"
+#include "core/solve/value_growth.h"
+#include "tests/core/solve/solver_test_util.h"
+
+using namespace styleirl;
+using styleirl::testing::random_weights;
+
+namespace {
+
+// The layout evaluate_switched relies on: order is a permutation; each peeled state comes
+// before its successor; the cycles follow, each contiguous in successor order from its
+// lowest-numbered state, with the lengths recorded.
+void check_order(const EvaluationWorkspace& ws) {
+  const int64_t n = static_cast<int64_t>(ws.nodes.size());
+  std::vector<int64_t> position(n, -1);
+  for (int64_t i = 0; i < n; ++i) {
+    REQUIRE(position[ws.order[i]] == -1);
+    position[ws.order[i]] = i;
+  }
+  for (int64_t i = 0; i < ws.peeled; ++i) {
+    REQUIRE(position[ws.nodes[ws.order[i]].succ] > i);
+  }
+  int64_t at = ws.peeled;
+  for (const uint32_t len : ws.cycle_lengths) {
+    const StateId head = ws.order[at];
+    for (uint32_t j = 0; j < len; ++j) {
+      const StateId c = ws.order[at + j];
+      REQUIRE(c >= head);
+      REQUIRE(ws.nodes[c].succ == ws.order[at + (j + 1) % len]);
+    }
+    at += len;
+  }
+  REQUIRE(at == n);
+  REQUIRE(std::all_of(ws.marks.begin(), ws.marks.end(), [](uint8_t m) { return m == 0; }));
+}
+
+struct Fixture {
+  Mdp mdp;
+  std::vector<double> r;
+  Policy policy;
+
+  explicit Fixture(uint64_t seed) : mdp(make()) {
+    r.resize(mdp.num_edges());
+    compute_rewards(mdp, random_weights(seed, mdp.num_features()), r);
+    SplitMix64 rng(seed);
+    policy.resize(mdp.num_states());
+    for (int64_t s = 0; s < mdp.num_states(); ++s) {
+      policy[s] = static_cast<int32_t>(rng.below(mdp.num_actions(static_cast<StateId>(s))));
+    }
+  }
+  static Mdp make() {
+    RandomMdpSpec spec;
+    spec.states = 3000;
+    spec.actions = 3;
+    spec.features = 3;
+    spec.seed = 5;
+    return std::move(*make_random_mdp(spec));
+  }
+  // Switches s to another action, as an improvement sweep would: its node and its mark.
+  void switch_state(StateId s, SplitMix64& rng, EvaluationWorkspace& ws) {
+    const int a = mdp.num_actions(s);
+    policy[s] = static_cast<int32_t>((policy[s] + 1 + rng.below(a - 1)) % a);
+    const EdgeId e = mdp.first_edge(s) + static_cast<EdgeId>(policy[s]);
+    ws.nodes[s].reward = r[e];
+    ws.nodes[s].succ = mdp.next(e);
+    ws.marks[s] = 1;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("incremental evaluations give exactly a full evaluation's values and growth classes",
+          "[solve]") {
+  // Random switches of 1 to 300 states, some of them on cycles, so that cycles break, join and
+  // form; after each, the incremental evaluation must agree bit for bit with a full one of the
+  // same policy, growth classes included, and leave a valid order for the next one.
+  Fixture f(7);
+  const int64_t n = f.mdp.num_states();
+  EvaluationWorkspace ws, ref;
+  std::vector<double> values(n), ref_values(n);
+  evaluate_policy(f.mdp, f.r, f.policy, values, ws);
+  check_order(ws);
+  const ValueGrowth growth(1e-12, 1e-14);
+  std::vector<uint8_t> classes(n), ref_classes(n);
+  SplitMix64 rng(99);
+  int64_t grown_total = 0, cycles_touched = 0;
+  for (int round = 0; round < 60; ++round) {
+    // A full evaluation of the new policy from the same starting values, for reference.
+    const int switches = round % 3 == 0 ? 1 : round % 3 == 1 ? 20 : 300;
+    for (int i = 0; i < switches; ++i) {
+      // Every fourth switch at a cycle state.
+      const bool on_cycle = i % 4 == 0 && ws.peeled < n;
+      const int64_t cycle_states = n - ws.peeled;
+      const StateId s = on_cycle
+                            ? ws.order[ws.peeled + static_cast<int64_t>(rng.below(cycle_states))]
+                            : static_cast<StateId>(rng.below(n));
+      cycles_touched += on_cycle;
+      f.switch_state(s, rng, ws);
+    }
+    ref.prepare(n);
+    for (int64_t s = 0; s < n; ++s) ref.nodes[s] = {ws.nodes[s].reward, ws.nodes[s].succ, 0};
+    ref_values = values;
+    const int64_t ref_grown =
+        evaluate_gathered(f.mdp.gamma(), ref_values, ref, &growth, ref_classes.data());
+    const int64_t grown = evaluate_switched(f.mdp.gamma(), values, ws, n, &growth, classes.data());
+    REQUIRE(grown == ref_grown);
+    REQUIRE(values == ref_values);
+    REQUIRE(classes == ref_classes);
+    check_order(ws);
+    grown_total += grown;
+  }
+  CHECK(grown_total > 0);
+  CHECK(cycles_touched > 0);
+  // And the values are the policy's: a fresh evaluation from scratch.
+  evaluate_policy(f.mdp, f.r, f.policy, ref_values, ref);
+  CHECK(values == ref_values);
+}
+
+TEST_CASE("an incremental evaluation that would re-value too many states changes nothing",
+          "[solve]") {
+  Fixture f(8);
+  const int64_t n = f.mdp.num_states();
+  EvaluationWorkspace ws;
+  std::vector<double> values(n);
+  evaluate_policy(f.mdp, f.r, f.policy, values, ws);
+  // Switch a cycle state: every state leading into that cycle must be re-valued.
+  SplitMix64 rng(3);
+  const StateId on_cycle = ws.order[ws.peeled];
+  f.switch_state(on_cycle, rng, ws);
+  const std::vector<double> before = values;
+  CHECK(evaluate_switched(f.mdp.gamma(), values, ws, /*max_dirty=*/1) == -1);
+  CHECK(values == before);
+  // The caller then evaluates in full, which also clears the marks.
+  evaluate_gathered(f.mdp.gamma(), values, ws);
+  check_order(ws);
+  std::vector<double> ref_values(n);
+  EvaluationWorkspace ref;
+  evaluate_policy(f.mdp, f.r, f.policy, ref_values, ref);
+  CHECK(values == ref_values);
+}
