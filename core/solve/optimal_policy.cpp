@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <mutex>
 
 #include "core/solve/rewards.h"
 #include "core/solve/value_growth.h"
@@ -16,7 +17,6 @@ namespace styleirl {
 
 void SolveWorkspace::prepare(const Mdp& mdp) {
   edge_rewards.resize(mdp.num_edges());
-  tie_choice.resize(mdp.num_states());
   growth_classes.resize(mdp.num_states());
   slack.resize(mdp.num_states());
   evaluation.prepare(mdp.num_states());
@@ -103,9 +103,10 @@ inline uint32_t float_bits_above(double x) {
 // reading a single value. (Skipping only costs Gauss-Seidel some propagation; the sweep that
 // ends iteration has checked every state, by bound or by its Q-values.)
 // A processed state gets its exact margin as slack (0 when it switches, so it is processed next
-// time), and, when it keeps its action, its tie-breaking pick in tie_choice (the action itself
-// when the margin exceeds tol); a skipped state's pick is its action, set when it was last
-// processed. So when a sweep switches nothing, tie_choice is the final policy.
+// time); when it keeps its action with a tie (margin within tol) and the tie-breaking rule picks
+// another action, the pick goes to `ties` (which holds this sweep's picks only). A skipped state
+// has no tie (its margin provably exceeds tol). So when a sweep switches nothing, the policy
+// with `ties` applied is the final one.
 //
 // The sweep also fills the evaluation's nodes (chosen reward and successor), which saves
 // evaluate_gathered a pass, and leaves in each processed node's indegree field the float bits of
@@ -120,9 +121,9 @@ inline uint32_t float_bits_above(double x) {
 // once few states switch.)
 // Returns the number of switched states; adds the number of processed states to *processed.
 int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& policy,
-                EvaluationWorkspace& eval, int32_t* tie_choice, const std::vector<int>& priority,
-                const ValueGrowth& growth, const uint8_t* classes, float* slack, bool late,
-                int64_t* processed) {
+                EvaluationWorkspace& eval, std::vector<TiePick>& ties,
+                const std::vector<int>& priority, const ValueGrowth& growth, const uint8_t* classes,
+                float* slack, bool late, int64_t* processed) {
   assert(!late || classes != nullptr);
   const double gamma = mdp.gamma();
   const uint64_t* offsets = mdp.row_offsets().data();
@@ -137,6 +138,8 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
   StateId* work = eval.order.data();
   if (classes != nullptr && !late) eval.has_order = false;
   std::atomic<int64_t> changed{0}, looked_at{0};
+  ties.clear();
+  std::mutex ties_mutex;
   parallel_for(0, mdp.num_states(), [&](int64_t b, int64_t e) {
     // Lowers slack[s] by its successors' growth bound; true when s is skipped.
     auto settled = [&](int64_t s) {
@@ -150,6 +153,7 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
       return skip;
     };
     int64_t local = 0, count = 0;
+    std::vector<TiePick> local_ties;
     auto value = [v](StateId s) {
       return std::atomic_ref<double>(v[s]).load(std::memory_order_relaxed);
     };
@@ -178,10 +182,9 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
       const double margin = current - other;
       policy[s] = static_cast<int32_t>(chosen - first);
       slack[s] = switches ? 0.0f : float_below(margin);
-      tie_choice[s] = policy[s];
       if (!switches && !(margin > tol)) {  // a tie within tol: rare
-        tie_choice[s] =
-            static_cast<int32_t>(tie_pick(mdp, r, value, first, last, best, tol, priority) - first);
+        const uint64_t pick = tie_pick(mdp, r, value, first, last, best, tol, priority);
+        if (pick != chosen) local_ties.push_back({s, static_cast<int32_t>(pick - first)});
       }
       local += switches;
       std::atomic_ref<double>(v[s]).store(updated, std::memory_order_relaxed);
@@ -207,6 +210,10 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
       for (int64_t i = b; i < b + count; ++i) process(work[i]);
     }
     changed += local;
+    if (!local_ties.empty()) {
+      const std::lock_guard<std::mutex> lock(ties_mutex);
+      ties.insert(ties.end(), local_ties.begin(), local_ties.end());
+    }
     looked_at += count;
   });
   *processed += looked_at.load();
@@ -288,10 +295,9 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
     const bool late = check && switched < late_below && ws.evaluation.has_order;
     ++iterations;
     t = Clock::now();
-    switched =
-        improve(mdp, r, solution.values.data(), tol, solution.policy, ws.evaluation,
-                ws.tie_choice.data(), priority, growth, check ? ws.growth_classes.data() : nullptr,
-                ws.slack.data(), late, &solution.states_processed);
+    switched = improve(mdp, r, solution.values.data(), tol, solution.policy, ws.evaluation, ws.ties,
+                       priority, growth, check ? ws.growth_classes.data() : nullptr,
+                       ws.slack.data(), late, &solution.states_processed);
     solution.improvement_seconds += since(t);
     if (switched == 0) break;
     const auto te = Clock::now();
@@ -306,13 +312,10 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
     }
     solution.evaluation_seconds += since(te);
   }
-  // V is optimal: the tie-breaking picks are the policy.
+  // V is optimal: the last sweep's tie-breaking picks complete the policy.
   t = Clock::now();
-  int64_t retied = 0;
-  for (int64_t s = 0; s < n; ++s) {
-    retied += solution.policy[s] != ws.tie_choice[s];
-    solution.policy[s] = ws.tie_choice[s];
-  }
+  const int64_t retied = static_cast<int64_t>(ws.ties.size());
+  for (const TiePick& tie : ws.ties) solution.policy[tie.state] = tie.action;
   solution.improvement_seconds += since(t);
   if (retied > 0) evaluate();
   solution.weights.assign(w.begin(), w.end());

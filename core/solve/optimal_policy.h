@@ -59,10 +59,16 @@ struct Solution {
   double improvement_seconds = 0.0;  //   improvement sweeps and tie-breaking
 };
 
+// A state whose tie-breaking pick differs from its action.
+struct TiePick {
+  StateId state;
+  int32_t action;
+};
+
 // Reusable scratch memory: keep one per MDP across re-solves so nothing is reallocated.
 struct SolveWorkspace {
   LargeVector<double> edge_rewards;
-  LargeVector<int32_t> tie_choice;      // the tie-breaking picks of a likely-last sweep
+  std::vector<TiePick> ties;            // the last sweep's tie-breaking picks (rare)
   LargeVector<uint8_t> growth_classes;  // per state: how much its value grew (value_growth.h)
   LargeVector<float> slack;             // per state: a lower bound on its margin to switching
   EvaluationWorkspace evaluation;
