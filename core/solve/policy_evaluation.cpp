@@ -10,11 +10,19 @@
 
 namespace styleirl {
 
+namespace {
+// Evaluations of at least kTeamBelow states run on a team of worker_count() threads, which
+// peels and back-fills the rounds of at least kTeamRound states together.
+constexpr int64_t kTeamBelow = int64_t{1} << 16;
+constexpr int64_t kTeamRound = 4096;
+}  // namespace
+
 void EvaluationWorkspace::prepare(int64_t n) {
   if (static_cast<int64_t>(nodes.size()) != n) has_order = false;
   nodes.resize(n);
   order.resize(n);
   marks.resize(n);
+  if (n >= kTeamBelow && (threads > 0 ? threads : worker_count()) > 1) scratch.resize(n);
 }
 
 void evaluate_policy(const Mdp& mdp, std::span<const double> edge_rewards, const Policy& policy,
@@ -98,52 +106,175 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
   assert(static_cast<int64_t>(ws.nodes.size()) == n && static_cast<int64_t>(ws.order.size()) == n);
   Node* node = ws.nodes.data();
   StateId* order = ws.order.data();
-  ValueSetter set{values, growth, classes};
-
-  // In-degrees, counted in one sequential pass: atomic increments from several threads make
-  // the cache lines of the node array bounce between cores, which costs far more.
-  if (growth != nullptr) {
-    for (int64_t s = 0; s < n; ++s) restore_baseline(values, node[s], static_cast<StateId>(s));
-  } else {
-    for (int64_t s = 0; s < n; ++s) node[s].indegree = 0;
-  }
-  for (int64_t s = 0; s < n; ++s) ++node[node[s].succ].indegree;
-
-  // Peel: a state leaves once none of its predecessors is left; order[0, peeled) fills up.
-  // Branch-free append: order[peeled] is written every time and kept only when the count
-  // reaches zero. Some state lies on a cycle, so peeled < n and the write stays in bounds.
-  int64_t peeled = 0;
-  for (int64_t s = 0; s < n; ++s) {
-    order[peeled] = static_cast<StateId>(s);
-    peeled += node[s].indegree == 0;
-  }
-  for (int64_t i = 0; i < peeled; ++i) {
-    const StateId t = node[order[i]].succ;
-    const uint32_t left = --node[t].indegree;
-    order[peeled] = t;
-    peeled += left == 0;
-  }
-
-  // What is left (indegree > 0) lies on cycles, each visited here once, from its
-  // lowest-numbered state, and recorded after the peeled states.
+  const int members =
+      n >= kTeamBelow ? std::max(1, ws.threads > 0 ? ws.threads : worker_count()) : 1;
+  if (members > 1) ws.scratch.resize(n);
+  StateId* outbox = ws.scratch.data();
+  std::vector<ValueSetter> setters(members, ValueSetter{values, growth, classes});
+  ws.rounds.clear();
   ws.cycle_lengths.clear();
-  int64_t at = peeled;
-  for (int64_t s = 0; s < n; ++s) {
-    if (node[s].indegree == 0) continue;
-    const int64_t len = value_cycle(gamma, static_cast<StateId>(s), node, order + at, set);
-    ws.cycle_lengths.push_back(static_cast<uint32_t>(len));
-    at += len;
-  }
-  assert(at == n);
-  // Peeled states, successors first.
-  for (int64_t i = peeled - 1; i >= 0; --i) {
-    const StateId u = order[i];
-    set(u, node[u].reward + gamma * values[node[u].succ]);
-  }
+
+  // Shared between the members, written by member 0 between barriers (or per member). Member m
+  // owns the states [first_owned[m], first_owned[m + 1]).
+  std::vector<int64_t> first_owned(members + 1);
+  for (int m = 0; m <= members; ++m) first_owned[m] = n * m / members;
+  std::vector<int64_t> unpeeled(members), next_at(members), next_count(members),
+      outbox_count(members);
+  int64_t round_begin = 0, peeled = 0;
+  bool team_round = false;
+
+  run_team(members, [&](int m, SpinBarrier& barrier) {
+    const int64_t lo = first_owned[m], hi = first_owned[m + 1];
+    ValueSetter& set = setters[m];
+    // The improvement sweep left in indegree how much it raised each value (see
+    // optimal_policy.cpp): back to the value at the sweep's start, the growth's baseline.
+    if (growth != nullptr) {
+      for (int64_t s = lo; s < hi; ++s) restore_baseline(values, node[s], static_cast<StateId>(s));
+    } else {
+      for (int64_t s = lo; s < hi; ++s) node[s].indegree = 0;
+    }
+    barrier.wait();
+    // In-degrees: each member counts the predecessors of the states it owns, reading every
+    // state's successor (atomic increments would be full memory barriers, each waiting for its
+    // cache miss). The increments of states it does not own go to a dummy, not a branch.
+    {
+      uint32_t dummy = 0;
+      const auto owned = static_cast<uint64_t>(hi - lo);
+      for (int64_t s = 0; s < n; ++s) {
+        const StateId t = node[s].succ;
+        uint32_t* count = static_cast<uint64_t>(t) - static_cast<uint64_t>(lo) < owned
+                              ? &node[t].indegree
+                              : &dummy;
+        ++*count;
+      }
+    }
+    // The leaves: round 0 of the peeling, in member order. Branch-free append: a slot is
+    // written for every state and kept only when its count is zero.
+    int64_t leaves = 0;
+    for (int64_t s = lo; s < hi; ++s) leaves += node[s].indegree == 0;
+    next_count[m] = leaves;
+    barrier.wait();
+    {
+      int64_t at = 0;
+      for (int k = 0; k < m; ++k) at += next_count[k];
+      StateId* out = order + at;
+      StateId spare = 0;  // the slot after this member's last leaf is the next member's
+      int64_t found = 0;
+      for (int64_t s = lo; s < hi; ++s) {
+        *(found < leaves ? out + found : &spare) = static_cast<StateId>(s);
+        found += node[s].indegree == 0;
+      }
+    }
+    barrier.wait();
+    if (m == 0) {
+      for (int k = 0; k < members; ++k) {
+        peeled += next_count[k];
+        unpeeled[k] = first_owned[k + 1] - first_owned[k] - next_count[k];
+      }
+      for (int64_t k = 0, at = peeled; k < members; ++k) {
+        next_at[k] = at;
+        at += unpeeled[k];
+      }
+      team_round = peeled - round_begin >= kTeamRound;
+    }
+    barrier.wait();
+    // Peel in rounds: round k + 1 holds the states whose last predecessor was in round k, so
+    // every state's successor is in a later round (or on a cycle). Large rounds are peeled by
+    // the team: each member takes a slice of the round, decrements the in-degrees of the
+    // successors it owns and passes the others to their owners, which decrement them next; each
+    // member lists its new leaves in a part of the unfilled order that its unpeeled states fit.
+    // (Member 0 decides whether the team peels the next round: the others must not read the
+    // round's bounds, which member 0 changes as soon as the team is done.)
+    while (team_round) {
+      const int64_t rb = round_begin, len = peeled - round_begin;
+      const int64_t b = rb + len * m / members, e = rb + len * (m + 1) / members;
+      StateId* out = outbox + (b - rb);
+      StateId* next = order + next_at[m];
+      int64_t sent = 0, found = 0;
+      for (int64_t i = b; i < e; ++i) {
+        const StateId t = node[order[i]].succ;
+        if (t >= lo && t < hi) {
+          next[found] = t;
+          found += --node[t].indegree == 0;
+        } else {
+          out[sent++] = t;
+        }
+      }
+      outbox_count[m] = sent;
+      barrier.wait();
+      for (int k = 0; k < members; ++k) {
+        if (k == m) continue;
+        const StateId* in = outbox + len * k / members;
+        for (int64_t j = 0; j < outbox_count[k]; ++j) {
+          const StateId t = in[j];
+          if (t < lo || t >= hi) continue;
+          next[found] = t;
+          found += --node[t].indegree == 0;
+        }
+      }
+      next_count[m] = found;
+      barrier.wait();
+      if (m == 0) {
+        // The new round, contiguous after the last: [peeled, peeled + sum of found).
+        ws.rounds.push_back(rb);
+        int64_t to = peeled;
+        for (int k = 0; k < members; ++k) {
+          std::memmove(order + to, order + next_at[k],
+                       static_cast<size_t>(next_count[k]) * sizeof(StateId));
+          to += next_count[k];
+          unpeeled[k] -= next_count[k];
+        }
+        round_begin = peeled;
+        peeled = to;
+        for (int64_t k = 0, at = peeled; k < members; ++k) {
+          next_at[k] = at;
+          at += unpeeled[k];
+        }
+        team_round = peeled - round_begin >= kTeamRound;
+      }
+      barrier.wait();
+    }
+    if (m == 0) {
+      // The small rounds, one by one (Kahn's queue, branch-free as above).
+      for (int64_t i = round_begin; i < peeled; ++i) {
+        const StateId t = node[order[i]].succ;
+        const uint32_t left = --node[t].indegree;
+        order[peeled] = t;
+        peeled += left == 0;
+      }
+      // What is left (indegree > 0) lies on cycles, each visited here once, from its
+      // lowest-numbered state, and recorded after the peeled states.
+      int64_t at = peeled;
+      for (int64_t s = 0; s < n; ++s) {
+        if (node[s].indegree == 0) continue;
+        const int64_t len = value_cycle(gamma, static_cast<StateId>(s), node, order + at, set);
+        ws.cycle_lengths.push_back(static_cast<uint32_t>(len));
+        at += len;
+      }
+      assert(at == n);
+      // Peeled states, successors first: the small rounds, then the large ones by the team.
+      for (int64_t i = peeled - 1; i >= round_begin; --i) {
+        const StateId u = order[i];
+        set(u, node[u].reward + gamma * values[node[u].succ]);
+      }
+    }
+    barrier.wait();
+    for (size_t r = ws.rounds.size(); r-- > 0;) {
+      const int64_t rb = ws.rounds[r];
+      const int64_t len = (r + 1 < ws.rounds.size() ? ws.rounds[r + 1] : round_begin) - rb;
+      for (int64_t i = rb + len * m / members; i < rb + len * (m + 1) / members; ++i) {
+        const StateId u = order[i];
+        set(u, node[u].reward + gamma * values[node[u].succ]);
+      }
+      barrier.wait();
+    }
+  });
   ws.peeled = peeled;
   ws.has_order = true;
   std::memset(ws.marks.data(), 0, ws.marks.size());
-  return set.grown;
+  int64_t grown = 0;
+  for (const ValueSetter& set : setters) grown += set.grown;
+  return grown;
 }
 
 int64_t evaluate_switched(double gamma, std::span<double> values, EvaluationWorkspace& ws,

@@ -9,7 +9,10 @@
 // Order of work: peel the policy graph from its leaves (Kahn's algorithm on in-degrees), which
 // leaves exactly the cycle states; value the cycles in closed form; then value the peeled states
 // in reverse peeling order, when each one's successor is already known. Unlike following paths
-// one pointer at a time, this keeps many independent memory reads in flight.
+// one pointer at a time, this keeps many independent memory reads in flight. The peeling goes
+// in rounds whose states are independent of each other; from 65,536 states on, a team of
+// worker_count() threads peels and values the large rounds together (docs/solver.md, step 3),
+// with the same values to the bit.
 
 #include <cstdint>
 #include <span>
@@ -45,6 +48,12 @@ struct EvaluationWorkspace {
   LargeVector<uint8_t> marks;
   // Scratch of evaluate_switched, sized to the states it re-values.
   std::vector<StateId> dirty, dirty_order, dirty_cycles;
+  // Scratch of a team evaluation: the successors a member passes to their owners, and where
+  // each large round of the peeling starts in order.
+  LargeVector<StateId> scratch;
+  std::vector<int64_t> rounds;
+  // Threads of an evaluation of at least 65,536 states; 0: worker_count().
+  int threads = 0;
 
   // Sizes (and touches) the arrays for an MDP of n states, so the first evaluation does not
   // pay for page faults.

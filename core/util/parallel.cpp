@@ -39,4 +39,32 @@ void parallel_for(int64_t begin, int64_t end, const std::function<void(int64_t, 
   for (auto& t : threads) t.join();
 }
 
+void SpinBarrier::wait() {
+  const uint32_t generation = generation_.load(std::memory_order_acquire);
+  if (arrived_.fetch_add(1, std::memory_order_acq_rel) == members_ - 1) {
+    arrived_.store(0, std::memory_order_relaxed);
+    generation_.fetch_add(1, std::memory_order_release);
+    return;
+  }
+  for (int spins = 0; generation_.load(std::memory_order_acquire) == generation; ++spins) {
+    if (spins > 2000) {
+      std::this_thread::yield();
+    } else {
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();  // lets a hyperthread sibling run
+#endif
+    }
+  }
+}
+
+void run_team(int members, const std::function<void(int, SpinBarrier&)>& body) {
+  SpinBarrier barrier(members);
+  std::vector<std::thread> threads;
+  threads.reserve(static_cast<size_t>(std::max(0, members - 1)));
+  for (int m = 1; m < members; ++m)
+    threads.emplace_back([&body, &barrier, m] { body(m, barrier); });
+  body(0, barrier);
+  for (auto& t : threads) t.join();
+}
+
 }  // namespace styleirl

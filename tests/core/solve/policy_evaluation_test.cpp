@@ -10,6 +10,7 @@
 #include "tests/core/solve/solver_test_util.h"
 
 using namespace styleirl;
+using styleirl::testing::random_test_mdp;
 using styleirl::testing::random_weights;
 
 namespace {
@@ -55,14 +56,7 @@ struct Fixture {
       policy[s] = static_cast<int32_t>(rng.below(mdp.num_actions(static_cast<StateId>(s))));
     }
   }
-  static Mdp make() {
-    RandomMdpSpec spec;
-    spec.states = 3000;
-    spec.actions = 3;
-    spec.features = 3;
-    spec.seed = 5;
-    return std::move(*make_random_mdp(spec));
-  }
+  static Mdp make() { return random_test_mdp(3000, 3, 3, 5); }
   // Switches s to another action, as an improvement sweep would: its node and its mark.
   void switch_state(StateId s, SplitMix64& rng, EvaluationWorkspace& ws) {
     const int a = mdp.num_actions(s);
@@ -144,4 +138,120 @@ TEST_CASE("an incremental evaluation that would re-value too many states changes
   EvaluationWorkspace ref;
   evaluate_policy(f.mdp, f.r, f.policy, ref_values, ref);
   CHECK(values == ref_values);
+}
+
+namespace {
+
+// V^pi the plain way: follow each path until it meets a valued state or closes a cycle; a
+// cycle is valued from its lowest-numbered state in closed form, every other state from its
+// successor. The same arithmetic as the evaluation's, so the values must agree bit for bit.
+std::vector<double> path_values(const Mdp& mdp, const std::vector<double>& r, const Policy& pi) {
+  const int64_t n = mdp.num_states();
+  const double gamma = mdp.gamma();
+  auto edge = [&](int64_t s) {
+    return mdp.first_edge(static_cast<StateId>(s)) + static_cast<EdgeId>(pi[s]);
+  };
+  auto succ = [&](int64_t s) { return static_cast<int64_t>(mdp.next(edge(s))); };
+  std::vector<double> v(n);
+  std::vector<uint8_t> state(n, 0);  // 0 unseen, 1 on the current path, 2 valued
+  std::vector<int64_t> path;
+  for (int64_t s0 = 0; s0 < n; ++s0) {
+    int64_t x = s0;
+    while (state[x] == 0) {
+      state[x] = 1;
+      path.push_back(x);
+      x = succ(x);
+    }
+    if (state[x] == 1) {  // the path closed a cycle through x
+      const auto at = std::find(path.begin(), path.end(), x) - path.begin();
+      const int64_t head = *std::min_element(path.begin() + at, path.end());
+      std::vector<int64_t> cycle{head};
+      for (int64_t c = succ(head); c != head; c = succ(c)) cycle.push_back(c);
+      double sum = 0.0, discount = 1.0;
+      for (const int64_t c : cycle) {
+        sum += discount * r[edge(c)];
+        discount *= gamma;
+      }
+      v[head] = sum / (1.0 - discount);
+      for (size_t j = cycle.size() - 1; j >= 1; --j) {
+        v[cycle[j]] = r[edge(cycle[j])] + gamma * v[succ(cycle[j])];
+      }
+      for (const int64_t c : cycle) state[c] = 2;
+      path.resize(static_cast<size_t>(at));
+    }
+    for (size_t j = path.size(); j-- > 0;) {
+      v[path[j]] = r[edge(path[j])] + gamma * v[succ(path[j])];
+      state[path[j]] = 2;
+    }
+    path.clear();
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("team evaluations of large MDPs agree bit for bit with path following, on any team",
+          "[solve]") {
+  // 100,000 states: above the size from which evaluations run on a team, which peels and
+  // back-fills the large rounds of the peeling together. Teams of 1 to 4 threads (3 splits
+  // the states unevenly), a random policy and the myopic one; then an incremental evaluation
+  // on the order a team left, and growth classes as a single thread computes them.
+  const Mdp mdp = random_test_mdp(100000, 4, 3, 21);
+  const int64_t n = mdp.num_states();
+  std::vector<double> r(mdp.num_edges());
+  compute_rewards(mdp, random_weights(21, 3), r);
+  SplitMix64 rng(4);
+  Policy random_policy(n), myopic(n);
+  for (int64_t s = 0; s < n; ++s) {
+    random_policy[s] = static_cast<int32_t>(rng.below(4));
+    const EdgeId first = mdp.first_edge(static_cast<StateId>(s));
+    for (int a = 1; a < 4; ++a) myopic[s] = r[first + a] > r[first + myopic[s]] ? a : myopic[s];
+  }
+  for (const Policy* pi : {&random_policy, &myopic}) {
+    const std::vector<double> expected = path_values(mdp, r, *pi);
+    for (int threads = 1; threads <= 4; ++threads) {
+      EvaluationWorkspace ws;
+      ws.threads = threads;
+      std::vector<double> values(n);
+      evaluate_policy(mdp, r, *pi, values, ws);
+      REQUIRE(values == expected);
+      check_order(ws);
+      if (threads > 1) CHECK(!ws.rounds.empty());  // the team peeled some rounds
+    }
+  }
+  // Switches after a team evaluation, then an incremental one.
+  EvaluationWorkspace ws;
+  ws.threads = 2;
+  std::vector<double> values(n);
+  Policy pi = myopic;
+  evaluate_policy(mdp, r, pi, values, ws);
+  for (int i = 0; i < 50; ++i) {
+    const auto s = static_cast<StateId>(rng.below(n));
+    pi[s] = static_cast<int32_t>((pi[s] + 1) % 4);
+    const EdgeId e = mdp.first_edge(s) + static_cast<EdgeId>(pi[s]);
+    ws.nodes[s] = {r[e], mdp.next(e), 0};
+    ws.marks[s] = 1;
+  }
+  REQUIRE(evaluate_switched(mdp.gamma(), values, ws, n) >= 0);
+  CHECK(values == path_values(mdp, r, pi));
+  check_order(ws);
+  // Growth classes from the same baseline, by one thread and by three.
+  const ValueGrowth growth(1e-12, 1e-14);
+  std::vector<double> baseline = path_values(mdp, r, random_policy), single_values = baseline;
+  std::vector<uint8_t> single_classes(n), team_classes(n);
+  EvaluationWorkspace single, team;
+  single.threads = 1;
+  team.threads = 3;
+  single.prepare(n);
+  team.prepare(n);
+  for (int64_t s = 0; s < n; ++s)
+    single.nodes[s] = team.nodes[s] = {ws.nodes[s].reward, ws.nodes[s].succ, 0};
+  const int64_t single_grown =
+      evaluate_gathered(mdp.gamma(), single_values, single, &growth, single_classes.data());
+  const int64_t team_grown =
+      evaluate_gathered(mdp.gamma(), baseline, team, &growth, team_classes.data());
+  CHECK(team_grown == single_grown);
+  CHECK(single_grown > 0);
+  CHECK(baseline == single_values);
+  CHECK(team_classes == single_classes);
 }

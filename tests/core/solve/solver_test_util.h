@@ -4,9 +4,11 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <vector>
 
 #include "core/mdp/mdp.h"
+#include "core/mdp/random_mdp.h"
 #include "core/solve/policy.h"
 
 namespace styleirl::testing {
@@ -61,6 +63,18 @@ int64_t bellman_violations(const Mdp& mdp, const std::vector<double>& w, const S
     }
   }
   return violations;
+}
+
+// A random MDP (random_mdp.h) that the test needs to exist.
+inline Mdp random_test_mdp(int64_t states, int actions, int features, uint64_t seed) {
+  RandomMdpSpec spec;
+  spec.states = states;
+  spec.actions = actions;
+  spec.features = features;
+  spec.seed = seed;
+  Result<Mdp> mdp = make_random_mdp(spec);
+  if (!mdp.ok()) std::abort();  // the spec above is valid by construction
+  return std::move(*mdp);
 }
 
 inline std::vector<double> random_weights(uint64_t seed, int k) {
