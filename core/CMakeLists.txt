@@ -12,6 +12,7 @@ add_library(styleirl_core STATIC
   mdp/demonstrations_json.cpp
   solve/rewards.cpp
   solve/policy_evaluation.cpp
+  solve/incremental_evaluation.cpp
   solve/optimal_policy.cpp
   solve/feature_expectations.cpp
   learn/min_norm_point.cpp
