@@ -55,8 +55,11 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
   assert(static_cast<int64_t>(ws.nodes.size()) == n && static_cast<int64_t>(ws.order.size()) == n);
   Node* node = ws.nodes.data();
   StateId* order = ws.order.data();
-  const int members =
-      n >= kTeamBelow ? std::max(1, ws.threads > 0 ? ws.threads : worker_count()) : 1;
+  // At most one member per kTeamRound states: each member reads every successor to count.
+  const int members = n >= kTeamBelow
+                          ? static_cast<int>(std::clamp<int64_t>(
+                                ws.threads > 0 ? ws.threads : worker_count(), 1, n / kTeamRound))
+                          : 1;
   if (members > 1) ws.scratch.resize(n);
   StateId* outbox = ws.scratch.data();
   std::vector<ValueSetter> setters(members, ValueSetter{values, growth, classes});
