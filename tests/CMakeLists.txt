@@ -13,6 +13,7 @@ add_executable(styleirl_core_tests
   core/mdp/loader_corruption_test.cpp
   core/solve/optimal_policy_test.cpp
   core/solve/policy_evaluation_test.cpp
+  core/solve/rewards_test.cpp
   core/solve/feature_expectations_test.cpp
 )
 target_link_libraries(styleirl_core_tests PRIVATE styleirl_core styleirl_catch_main)

@@ -6,7 +6,9 @@
 #include <cstring>
 #include <mutex>
 
-#if defined(__SSE2__)
+#if defined(__x86_64__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
@@ -78,41 +80,100 @@ double rewards_range(const float* phi, const double* w, int k_runtime, int64_t b
   return max_abs;
 }
 
+#if defined(__x86_64__)
+// The same sums with AVX2: the products of four features at once, then the pairs (even, odd)
+// added in order, as dot() adds them (starting from zero, so a product of -0 sums to +0 there
+// too). No FMA: a fused multiply-add would round differently. About three times fewer
+// instructions an edge than dot(), which made the reward pass compute-bound.
+template <int K>
+__attribute__((target("avx2"))) double rewards_range_avx2(const float* phi, const double* w,
+                                                          int k_runtime, int64_t begin, int64_t end,
+                                                          double* out) {
+  const int k = K == kDynamic ? k_runtime : K;
+  const int quads = k / 4, pairs = k / 2;
+  double max_abs = 0.0;
+  for (int64_t e = begin; e < end; ++e) {
+    const float* p = phi + e * k;
+    __m128d acc = _mm_setzero_pd();
+    for (int q = 0; q < quads; ++q) {
+      const __m256d products =
+          _mm256_mul_pd(_mm256_cvtps_pd(_mm_loadu_ps(p + 4 * q)), _mm256_loadu_pd(w + 4 * q));
+      acc = _mm_add_pd(acc, _mm256_castpd256_pd128(products));
+      acc = _mm_add_pd(acc, _mm256_extractf128_pd(products, 1));
+    }
+    if (2 * quads < pairs) {  // one pair left over
+      double two_floats;
+      std::memcpy(&two_floats, p + 4 * quads, sizeof two_floats);
+      const __m128 pair = _mm_castpd_ps(_mm_set_sd(two_floats));
+      acc = _mm_add_pd(acc, _mm_mul_pd(_mm_cvtps_pd(pair), _mm_loadu_pd(w + 4 * quads)));
+    }
+    double sum = _mm_cvtsd_f64(_mm_add_sd(acc, _mm_unpackhi_pd(acc, acc)));
+    if (2 * pairs < k) sum += w[2 * pairs] * static_cast<double>(p[2 * pairs]);
+    out[e] = sum;
+    max_abs = std::max(max_abs, std::abs(sum));
+  }
+  return max_abs;
+}
+#endif
+
 using RangeFn = double (*)(const float*, const double*, int, int64_t, int64_t, double*);
 
-RangeFn pick(int k) {
+template <template <int> class Kernel>
+RangeFn pick_k(int k) {
   switch (k) {
     case 1:
-      return rewards_range<1>;
+      return Kernel<1>::fn;
     case 2:
-      return rewards_range<2>;
+      return Kernel<2>::fn;
     case 3:
-      return rewards_range<3>;
+      return Kernel<3>::fn;
     case 4:
-      return rewards_range<4>;
+      return Kernel<4>::fn;
     case 5:
-      return rewards_range<5>;
+      return Kernel<5>::fn;
     case 6:
-      return rewards_range<6>;
+      return Kernel<6>::fn;
     case 7:
-      return rewards_range<7>;
+      return Kernel<7>::fn;
     case 8:
-      return rewards_range<8>;
+      return Kernel<8>::fn;
     case 12:
-      return rewards_range<12>;
+      return Kernel<12>::fn;
     case 16:
-      return rewards_range<16>;
+      return Kernel<16>::fn;
     default:
-      return rewards_range<kDynamic>;
+      return Kernel<kDynamic>::fn;
   }
+}
+
+template <int K>
+struct Portable {
+  static constexpr RangeFn fn = rewards_range<K>;
+};
+#if defined(__x86_64__)
+template <int K>
+struct Avx2 {
+  static constexpr RangeFn fn = rewards_range_avx2<K>;
+};
+#endif
+
+RangeFn pick(int k, RewardKernel kernel) {
+#if defined(__x86_64__)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (kernel == RewardKernel::kAuto && avx2) return pick_k<Avx2>(k);
+#else
+  (void)kernel;
+#endif
+  return pick_k<Portable>(k);
 }
 
 }  // namespace
 
-double compute_rewards(const Mdp& mdp, std::span<const double> w, std::span<double> out) {
+double compute_rewards(const Mdp& mdp, std::span<const double> w, std::span<double> out,
+                       RewardKernel kernel) {
   assert(static_cast<int64_t>(out.size()) == mdp.num_edges());
   assert(static_cast<int>(w.size()) == mdp.num_features());
-  const RangeFn fn = pick(mdp.num_features());
+  const RangeFn fn = pick(mdp.num_features(), kernel);
   const float* phi = mdp.features().data();
   std::mutex mutex;
   double max_abs = 0.0;

@@ -11,8 +11,14 @@ namespace styleirl {
 // Checks that w has one finite entry per feature of mdp.
 Status validate_weights(const Mdp& mdp, std::span<const double> w);
 
+// How the dot products are computed. Every kernel adds the products in the same order (even
+// features in one sum, odd ones in another, then the two), so all give the same rewards to the
+// bit; kAuto takes the widest one this CPU has (AVX2, else SSE2 on x86-64, else plain C++).
+enum class RewardKernel { kAuto, kPortable };
+
 // out[e] = sum_k w[k] * Phi(e)[k], accumulated in double. out.size() must be num_edges().
 // Parallel over edges. Returns max_e |out[e]|.
-double compute_rewards(const Mdp& mdp, std::span<const double> w, std::span<double> out);
+double compute_rewards(const Mdp& mdp, std::span<const double> w, std::span<double> out,
+                       RewardKernel kernel = RewardKernel::kAuto);
 
 }  // namespace styleirl
