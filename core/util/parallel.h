@@ -17,9 +17,9 @@ int worker_count();
 void parallel_for(int64_t begin, int64_t end, const std::function<void(int64_t, int64_t)>& body,
                   int64_t serial_below = 1 << 15);
 
-// A barrier for a team of threads that meet often (thousands of times a second): waiting
-// spins briefly, then yields, so it costs about a hundred nanoseconds when every member runs
-// and does not starve one that the system preempted.
+// A barrier for a team of threads that meet often (hundreds of times an evaluation): waiting
+// spins briefly (no system call while every member runs), then yields, so it does not starve a
+// member that the system preempted.
 class SpinBarrier {
  public:
   explicit SpinBarrier(int members) : members_(members) {}
