@@ -28,6 +28,11 @@ struct ValueSetter {
     }
     values[u] = value;
   }
+  // V(u) = r(u) + gamma V(succ(u)), once the successor is valued: the one formula every
+  // evaluation uses off the cycles' first states, so all of them agree to the bit.
+  void from_successor(const Node* node, double gamma, StateId u) {
+    (*this)(u, node[u].reward + gamma * values[node[u].succ]);
+  }
 };
 
 // Values the cycle through `head`: V(c_0) = sum_{j<L} gamma^j r(c_j) / (1 - gamma^L) at
@@ -47,9 +52,8 @@ inline int64_t value_cycle(double gamma, StateId head, Node* node, StateId* out,
   set(head, sum / (1.0 - discount));  // discount == gamma^L
   node[head].indegree = 0;
   for (int64_t j = len - 1; j >= 1; --j) {
-    const StateId u = out[j];
-    set(u, node[u].reward + gamma * set.values[node[u].succ]);
-    node[u].indegree = 0;
+    set.from_successor(node, gamma, out[j]);
+    node[out[j]].indegree = 0;
   }
   return len;
 }

@@ -109,8 +109,7 @@ int64_t evaluate_switched(double gamma, std::span<double> values, EvaluationWork
   }
   cycles.resize(on_cycles);
   for (size_t i = peel.size(); i-- > 0;) {
-    const StateId u = peel[i];
-    set(u, node[u].reward + gamma * values[node[u].succ]);
+    set.from_successor(node, gamma, peel[i]);
   }
 
   // 4. The new order: the dirty peeling order, the clean peeled states and cycles, the new

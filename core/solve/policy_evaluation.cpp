@@ -1,9 +1,7 @@
 #include "core/solve/policy_evaluation.h"
 
 #include <algorithm>
-#include <bit>
 #include <cassert>
-#include <cmath>
 #include <cstring>
 
 #include "core/solve/evaluation_steps.h"
@@ -18,6 +16,14 @@ namespace {
 // peels and back-fills the rounds of at least kTeamRound states together.
 constexpr int64_t kTeamBelow = int64_t{1} << 16;
 constexpr int64_t kTeamRound = 4096;
+
+// The team for n states: ws.threads (or worker_count()) threads, at most one per kTeamRound
+// states (each member reads every successor to count in-degrees), or 1 below kTeamBelow.
+int team_size(const EvaluationWorkspace& ws, int64_t n) {
+  if (n < kTeamBelow) return 1;
+  return static_cast<int>(
+      std::clamp<int64_t>(ws.threads > 0 ? ws.threads : worker_count(), 1, n / kTeamRound));
+}
 }  // namespace
 
 void EvaluationWorkspace::prepare(int64_t n) {
@@ -25,7 +31,7 @@ void EvaluationWorkspace::prepare(int64_t n) {
   nodes.resize(n);
   order.resize(n);
   marks.resize(n);
-  if (n >= kTeamBelow && (threads > 0 ? threads : worker_count()) > 1) scratch.resize(n);
+  if (team_size(*this, n) > 1) scratch.resize(n);
 }
 
 void evaluate_policy(const Mdp& mdp, std::span<const double> edge_rewards, const Policy& policy,
@@ -55,11 +61,7 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
   assert(static_cast<int64_t>(ws.nodes.size()) == n && static_cast<int64_t>(ws.order.size()) == n);
   Node* node = ws.nodes.data();
   StateId* order = ws.order.data();
-  // At most one member per kTeamRound states: each member reads every successor to count.
-  const int members = n >= kTeamBelow
-                          ? static_cast<int>(std::clamp<int64_t>(
-                                ws.threads > 0 ? ws.threads : worker_count(), 1, n / kTeamRound))
-                          : 1;
+  const int members = team_size(ws, n);
   if (members > 1) ws.scratch.resize(n);
   StateId* outbox = ws.scratch.data();
   std::vector<ValueSetter> setters(members, ValueSetter{values, growth, classes});
@@ -206,8 +208,7 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
       assert(at == n);
       // Peeled states, successors first: the small rounds, then the large ones by the team.
       for (int64_t i = peeled - 1; i >= round_begin; --i) {
-        const StateId u = order[i];
-        set(u, node[u].reward + gamma * values[node[u].succ]);
+        set.from_successor(node, gamma, order[i]);
       }
     }
     barrier.wait();
@@ -215,8 +216,7 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
       const int64_t rb = ws.rounds[r];
       const int64_t len = (r + 1 < ws.rounds.size() ? ws.rounds[r + 1] : round_begin) - rb;
       for (int64_t i = rb + len * m / members; i < rb + len * (m + 1) / members; ++i) {
-        const StateId u = order[i];
-        set(u, node[u].reward + gamma * values[node[u].succ]);
+        set.from_successor(node, gamma, order[i]);
       }
       barrier.wait();
     }
