@@ -13,6 +13,7 @@ using namespace styleirl;
 using styleirl::testing::bellman_violations;
 using styleirl::testing::dense_policy_values;
 using styleirl::testing::for_each_policy;
+using styleirl::testing::random_test_mdp;
 using styleirl::testing::random_weights;
 
 TEST_CASE("the solver's values dominate every deterministic policy's, in every state", "[solve]") {
@@ -45,20 +46,14 @@ TEST_CASE("the solver's values dominate every deterministic policy's, in every s
 
 TEST_CASE("policy iteration converges on a large MDP solved in parallel", "[solve]") {
   // 60,000 states: above the serial threshold, so sweeps and rewards run on worker threads.
-  RandomMdpSpec spec;
-  spec.states = 60000;
-  spec.actions = 6;
-  spec.features = 3;
-  spec.seed = 7;
-  Result<Mdp> mdp = make_random_mdp(spec);
-  REQUIRE(mdp.ok());
+  const Mdp mdp = random_test_mdp(60000, 6, 3, 7);
   const std::vector<double> w = random_weights(3, 3);
-  Result<Solution> sol = solve(*mdp, w);
+  Result<Solution> sol = solve(mdp, w);
   REQUIRE(sol.ok());
   // Bellman optimality: no action beats the chosen one, and V is the chosen action's Q.
-  std::vector<double> r(mdp->num_edges());
-  const double tol = 1e-9 * compute_rewards(*mdp, w, r) / (1 - spec.gamma) + 1e-12;
-  CHECK(bellman_violations(*mdp, w, *sol, tol) == 0);
+  std::vector<double> r(mdp.num_edges());
+  const double tol = 1e-9 * compute_rewards(mdp, w, r) / (1 - mdp.gamma()) + 1e-12;
+  CHECK(bellman_violations(mdp, w, *sol, tol) == 0);
   CHECK(sol->iterations >= 1);
 }
 
@@ -163,25 +158,19 @@ TEST_CASE("with many exact ties, every choice follows the tie-breaking rule", "[
 
 TEST_CASE("a warm re-solve gives the same policy and values as a cold solve", "[solve]") {
   for (uint64_t seed = 1; seed <= 10; ++seed) {
-    RandomMdpSpec spec;
-    spec.states = seed % 2 ? 500 : 40000;
-    spec.actions = 8;
-    spec.features = 4;
-    spec.seed = seed;
-    Result<Mdp> mdp = make_random_mdp(spec);
-    REQUIRE(mdp.ok());
+    const Mdp mdp = random_test_mdp(seed % 2 ? 500 : 40000, 8, 4, seed);
     std::vector<double> w = random_weights(seed, 4);
     SolveWorkspace ws;
     Solution warm;
-    REQUIRE(solve_into(*mdp, w, {}, ws, warm, false).ok());
+    REQUIRE(solve_into(mdp, w, {}, ws, warm, false).ok());
     for (int change = 0; change < 3; ++change) {
       for (double& x : w) x += 0.01 * (change + 1);
-      REQUIRE(solve_into(*mdp, w, {}, ws, warm, true).ok());
-      Result<Solution> cold = solve(*mdp, w);
+      REQUIRE(solve_into(mdp, w, {}, ws, warm, true).ok());
+      Result<Solution> cold = solve(mdp, w);
       REQUIRE(cold.ok());
       INFO("seed " << seed << " change " << change);
       CHECK(warm.policy == cold->policy);
-      for (int64_t s = 0; s < spec.states; s += 97) {
+      for (int64_t s = 0; s < mdp.num_states(); s += 97) {
         CHECK(warm.values[s] == Approx(cold->values[s]).margin(1e-9));
       }
     }
@@ -230,31 +219,26 @@ TEST_CASE("zero weights make every action tie, and the rule still picks one", "[
 
 TEST_CASE("warm starts from any policy, or after a large change of w, still end optimal",
           "[solve]") {
-  RandomMdpSpec spec;
-  spec.states = 3000;
-  spec.actions = 6;
-  spec.features = 5;
-  spec.seed = 21;
-  Result<Mdp> mdp = make_random_mdp(spec);
-  REQUIRE(mdp.ok());
+  const Mdp mdp = random_test_mdp(3000, 6, 5, 21);
   SolveWorkspace ws;
   SECTION("an arbitrary policy and no previous values") {
     Solution from_policy;
-    from_policy.policy.assign(spec.states, 0);
-    for (int64_t s = 0; s < spec.states; ++s) from_policy.policy[s] = static_cast<int32_t>(s % 6);
+    from_policy.policy.assign(mdp.num_states(), 0);
+    for (int64_t s = 0; s < mdp.num_states(); ++s)
+      from_policy.policy[s] = static_cast<int32_t>(s % 6);
     const std::vector<double> w = random_weights(4, 5);
-    REQUIRE(solve_into(*mdp, w, {}, ws, from_policy, /*warm=*/true).ok());
-    CHECK(from_policy.policy == solve(*mdp, w)->policy);
+    REQUIRE(solve_into(mdp, w, {}, ws, from_policy, /*warm=*/true).ok());
+    CHECK(from_policy.policy == solve(mdp, w)->policy);
   }
   SECTION("the previous solution, for very different weights") {
     Solution sol;
-    REQUIRE(solve_into(*mdp, random_weights(5, 5), {}, ws, sol, false).ok());
+    REQUIRE(solve_into(mdp, random_weights(5, 5), {}, ws, sol, false).ok());
     CHECK(sol.weights == random_weights(5, 5));
     const std::vector<double> w = random_weights(6, 5);  // unrelated direction
-    REQUIRE(solve_into(*mdp, w, {}, ws, sol, true).ok());
-    Result<Solution> cold = solve(*mdp, w);
+    REQUIRE(solve_into(mdp, w, {}, ws, sol, true).ok());
+    Result<Solution> cold = solve(mdp, w);
     CHECK(sol.policy == cold->policy);
-    for (int64_t s = 0; s < spec.states; s += 31) {
+    for (int64_t s = 0; s < mdp.num_states(); s += 31) {
       CHECK(sol.values[s] == Approx(cold->values[s]).margin(1e-9));
     }
   }
@@ -297,30 +281,24 @@ TEST_CASE("sweeps skip the states their bounds settle, and the solution stays op
   // Large enough that sweeps check the growth bounds (value_growth.h) and skip states: a cold
   // solve reads fewer states than sweeps * N, and a warm re-solve after a 1 % change of w
   // fewer than 2 * N (its first sweep reads all). Skipping must not cost optimality.
-  RandomMdpSpec spec;
-  spec.states = 60000;
-  spec.actions = 8;
-  spec.features = 4;
-  spec.seed = 11;
-  Result<Mdp> mdp = make_random_mdp(spec);
-  REQUIRE(mdp.ok());
+  const Mdp mdp = random_test_mdp(60000, 8, 4, 11);
   std::vector<double> w = random_weights(11, 4);
   SolveWorkspace ws;
   Solution sol;
-  REQUIRE(solve_into(*mdp, w, {}, ws, sol, false).ok());
-  const auto n = static_cast<int64_t>(spec.states);
-  std::vector<double> r(mdp->num_edges());
-  const double tol = 1e-9 * compute_rewards(*mdp, w, r) / (1 - spec.gamma) + 1e-12;
-  CHECK(bellman_violations(*mdp, w, sol, tol) == 0);
+  REQUIRE(solve_into(mdp, w, {}, ws, sol, false).ok());
+  const auto n = static_cast<int64_t>(mdp.num_states());
+  std::vector<double> r(mdp.num_edges());
+  const double tol = 1e-9 * compute_rewards(mdp, w, r) / (1 - mdp.gamma()) + 1e-12;
+  CHECK(bellman_violations(mdp, w, sol, tol) == 0);
   CHECK(sol.states_processed < sol.iterations * n);
   for (double& x : w) x *= 1.01;
   w[0] += 0.01;
-  REQUIRE(solve_into(*mdp, w, {}, ws, sol, true).ok());
+  REQUIRE(solve_into(mdp, w, {}, ws, sol, true).ok());
   CHECK(sol.states_processed < 2 * n);
   // Its late sweeps switch few states, and the evaluations after them are incremental.
   CHECK(sol.incremental_evaluations > 0);
-  CHECK(bellman_violations(*mdp, w, sol, tol * 1.1) == 0);
-  Result<Solution> cold = solve(*mdp, w);
+  CHECK(bellman_violations(mdp, w, sol, tol * 1.1) == 0);
+  Result<Solution> cold = solve(mdp, w);
   REQUIRE(cold.ok());
   CHECK(cold->policy == sol.policy);
 }
