@@ -79,7 +79,9 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
 
   run_team(members, [&](int m, SpinBarrier& barrier) {
     const int64_t lo = first_owned[m], hi = first_owned[m + 1];
-    ValueSetter& set = setters[m];
+    // A copy of its own: written through a reference, every store to classes (a uint8_t, which
+    // may alias anything) would make the compiler reload the setter's fields and store its count.
+    ValueSetter set = setters[m];
     // The improvement sweep left in indegree how much it raised each value (see
     // optimal_policy.cpp): back to the value at the sweep's start, the growth's baseline.
     if (growth != nullptr) {
@@ -215,11 +217,11 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
     for (size_t r = ws.rounds.size(); r-- > 0;) {
       const int64_t rb = ws.rounds[r];
       const int64_t len = (r + 1 < ws.rounds.size() ? ws.rounds[r + 1] : round_begin) - rb;
-      for (int64_t i = rb + len * m / members; i < rb + len * (m + 1) / members; ++i) {
-        set.from_successor(node, gamma, order[i]);
-      }
+      const int64_t b = rb + len * m / members, e = rb + len * (m + 1) / members;
+      for (int64_t i = b; i < e; ++i) set.from_successor(node, gamma, order[i]);
       barrier.wait();
     }
+    setters[m].grown = set.grown;
   });
   ws.peeled = peeled;
   ws.has_order = true;
