@@ -157,6 +157,28 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
     auto value = [v](StateId s) {
       return std::atomic_ref<double>(v[s]).load(std::memory_order_relaxed);
     };
+    // Ties are rare, and picking among them reads the state's Q-values and features again.
+    // They are listed while a block of states is processed and picked after the block: a call
+    // inside the loop over states, even one never taken, made the compiler keep the loop's
+    // pointers in memory, and the sweep 20 % slower. The pick sees the values of at most a
+    // block later; only the last sweep's picks count, and in it values change by rounding only.
+    constexpr int64_t kBlock = 256;
+    StateId tied[kBlock];
+    int64_t num_tied = 0;
+    auto pick_ties = [&] {
+      for (int64_t i = 0; i < num_tied; ++i) {
+        const StateId s = tied[i];
+        const uint64_t first = offsets[s], last = offsets[s + 1];
+        double best = -std::numeric_limits<double>::infinity();
+        for (uint64_t edge = first; edge < last; ++edge) {
+          best = std::max(best, r[edge] + gamma * value(next[edge]));
+        }
+        const uint64_t pick = tie_pick(mdp, r, value, first, last, best, tol, priority);
+        const uint64_t chosen = first + static_cast<uint64_t>(policy[s]);
+        if (pick != chosen) local_ties.push_back({s, static_cast<int32_t>(pick - first)});
+      }
+      num_tied = 0;
+    };
     auto process = [&](StateId s) {
       const uint64_t first = offsets[s], last = offsets[s + 1];
       uint64_t chosen = first + static_cast<uint64_t>(policy[s]);
@@ -182,10 +204,8 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
       const double margin = current - other;
       policy[s] = static_cast<int32_t>(chosen - first);
       slack[s] = switches ? 0.0f : float_below(margin);
-      if (!switches && !(margin > tol)) {  // a tie within tol: rare
-        const uint64_t pick = tie_pick(mdp, r, value, first, last, best, tol, priority);
-        if (pick != chosen) local_ties.push_back({s, static_cast<int32_t>(pick - first)});
-      }
+      tied[num_tied] = s;  // listed, without a branch, when its margin is within tol: a tie
+      num_tied += !switches && !(margin > tol);
       local += switches;
       std::atomic_ref<double>(v[s]).store(updated, std::memory_order_relaxed);
       node[s].reward = r[chosen];
@@ -194,20 +214,32 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
       if (late) mark[s] = switches;
     };
     if (classes == nullptr) {
-      for (int64_t s = b; s < e; ++s) process(static_cast<StateId>(s));
+      for (int64_t from = b; from < e; from += kBlock) {
+        const int64_t to = std::min(e, from + kBlock);
+        for (int64_t s = from; s < to; ++s) process(static_cast<StateId>(s));
+        pick_ties();
+      }
       count = e - b;
     } else if (late) {
-      for (int64_t s = b; s < e; ++s) {
-        if (settled(s)) continue;
-        process(static_cast<StateId>(s));
-        ++count;
+      for (int64_t from = b; from < e; from += kBlock) {
+        const int64_t to = std::min(e, from + kBlock);
+        for (int64_t s = from; s < to; ++s) {
+          if (settled(s)) continue;
+          process(static_cast<StateId>(s));
+          ++count;
+        }
+        pick_ties();
       }
     } else {
       for (int64_t s = b; s < e; ++s) {
         work[b + count] = static_cast<StateId>(s);
         count += !settled(s);
       }
-      for (int64_t i = b; i < b + count; ++i) process(work[i]);
+      for (int64_t from = b; from < b + count; from += kBlock) {
+        const int64_t to = std::min(b + count, from + kBlock);
+        for (int64_t i = from; i < to; ++i) process(work[i]);
+        pick_ties();
+      }
     }
     changed += local;
     if (!local_ties.empty()) {
