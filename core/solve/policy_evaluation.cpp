@@ -1,6 +1,7 @@
 #include "core/solve/policy_evaluation.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cstring>
 
@@ -24,6 +25,11 @@ int team_size(const EvaluationWorkspace& ws, int64_t n) {
   return static_cast<int>(
       std::clamp<int64_t>(ws.threads > 0 ? ws.threads : worker_count(), 1, n / kTeamRound));
 }
+// A team's scratch: room for each member's outbox (n StateIds in all) and, before them, for
+// each member's 16-bit in-degree counts of all n states.
+int64_t scratch_size(int64_t n, int members) {
+  return std::max<int64_t>(n, (n * members + 1) / 2);
+}
 }  // namespace
 
 void EvaluationWorkspace::prepare(int64_t n) {
@@ -31,7 +37,9 @@ void EvaluationWorkspace::prepare(int64_t n) {
   nodes.resize(n);
   order.resize(n);
   marks.resize(n);
-  if (team_size(*this, n) > 1) scratch.resize(n);
+  if (const int members = team_size(*this, n); members > 1) {
+    scratch.resize(scratch_size(n, members));
+  }
 }
 
 void evaluate_policy(const Mdp& mdp, std::span<const double> edge_rewards, const Policy& policy,
@@ -62,8 +70,12 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
   Node* node = ws.nodes.data();
   StateId* order = ws.order.data();
   const int members = team_size(ws, n);
-  if (members > 1) ws.scratch.resize(n);
+  if (members > 1) ws.scratch.resize(scratch_size(n, members));
+  // The scratch holds the members' 16-bit partial in-degrees first, their outboxes later (the
+  // two uses are separated by barriers, which no access is moved across).
   StateId* outbox = ws.scratch.data();
+  auto* partial_counts = reinterpret_cast<uint16_t*>(ws.scratch.data());
+  std::atomic<bool> wrapped{false};
   std::vector<ValueSetter> setters(members, ValueSetter{values, growth, classes});
   ws.rounds.clear();
   ws.cycle_lengths.clear();
@@ -90,10 +102,32 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
       for (int64_t s = lo; s < hi; ++s) node[s].indegree = 0;
     }
     barrier.wait();
-    // In-degrees: each member counts the predecessors of the states it owns, reading every
-    // state's successor (atomic increments would be full memory barriers, each waiting for its
-    // cache miss). The increments of states it does not own go to a dummy, not a branch.
-    {
+    // In-degrees. Each member counts the successors of its own states into a 16-bit array of
+    // its own, then sums every member's counts of the states it owns. (Atomic increments would
+    // be full memory barriers, each waiting for its cache miss.) A count that wraps, at 65,536
+    // predecessors among one member's states, sends the team to the exact count below.
+    if (members > 1) {
+      uint16_t* mine = partial_counts + static_cast<size_t>(m) * static_cast<size_t>(n);
+      std::memset(mine, 0, static_cast<size_t>(n) * sizeof(uint16_t));
+      int64_t wraps = 0;
+      for (int64_t s = lo; s < hi; ++s) wraps += ++mine[node[s].succ] == 0;
+      if (wraps != 0) wrapped.store(true, std::memory_order_relaxed);
+      barrier.wait();
+    }
+    int64_t leaves = 0;
+    if (members > 1 && !wrapped.load(std::memory_order_relaxed)) {
+      for (int64_t s = lo; s < hi; ++s) {
+        uint32_t count = 0;
+        for (int k = 0; k < members; ++k) {
+          count += partial_counts[static_cast<size_t>(k) * static_cast<size_t>(n) +
+                                  static_cast<size_t>(s)];
+        }
+        node[s].indegree = count;
+        leaves += count == 0;
+      }
+    } else {
+      // Exact: each member reads every state's successor and counts the predecessors of the
+      // states it owns; the increments of states it does not own go to a dummy, not a branch.
       uint32_t dummy = 0;
       const auto owned = static_cast<uint64_t>(hi - lo);
       for (int64_t s = 0; s < n; ++s) {
@@ -103,11 +137,8 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
                               : &dummy;
         ++*count;
       }
+      for (int64_t s = lo; s < hi; ++s) leaves += node[s].indegree == 0;
     }
-    // The leaves: round 0 of the peeling, in member order. Branch-free append: a slot is
-    // written for every state and kept only when its count is zero.
-    int64_t leaves = 0;
-    for (int64_t s = lo; s < hi; ++s) leaves += node[s].indegree == 0;
     next_count[m] = leaves;
     barrier.wait();
     {

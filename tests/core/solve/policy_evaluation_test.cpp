@@ -255,3 +255,36 @@ TEST_CASE("team evaluations of large MDPs agree bit for bit with path following,
   CHECK(baseline == single_values);
   CHECK(team_classes == single_classes);
 }
+
+TEST_CASE("team evaluations count a hub's predecessors past 16 bits", "[solve]") {
+  // A team counts in-degrees in 16 bits per member and recounts exactly when a count wraps.
+  // Here every other state leads to state 0 (a self-loop), so state 0 has 65,536 predecessors
+  // among each half of the states (a count that wraps to exactly 0 with two members, and more
+  // than 16 bits with any team); the other states follow random successors.
+  constexpr int64_t n = 262144;
+  MdpBuilder builder(2);
+  builder.set_gamma(0.9);
+  builder.add_start_state(0);
+  SplitMix64 rng(8);
+  for (int64_t s = 0; s < n; ++s) {
+    builder.add_state();
+    const int64_t next = s % 2 == 1 || s == 0 ? 0 : static_cast<int64_t>(rng.below(n));
+    const float phi[2] = {static_cast<float>(rng.uniform()), static_cast<float>(rng.uniform())};
+    builder.add_action(next, phi);
+  }
+  Result<Mdp> built = builder.build();
+  REQUIRE(built);
+  const Mdp& mdp = built.value();
+  std::vector<double> r(n);
+  compute_rewards(mdp, std::vector<double>{0.6, -0.8}, r);
+  const Policy policy(n, 0);
+  const std::vector<double> expected = path_values(mdp, r, policy);
+  for (int threads = 1; threads <= 4; ++threads) {
+    EvaluationWorkspace ws;
+    ws.threads = threads;
+    std::vector<double> values(n);
+    evaluate_policy(mdp, r, policy, values, ws);
+    CHECK(values == expected);
+    check_order(ws);
+  }
+}
