@@ -95,13 +95,15 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
     // may alias anything) would make the compiler reload the setter's fields and store its count.
     ValueSetter set = setters[m];
     // The improvement sweep left in indegree how much it raised each value (see
-    // optimal_policy.cpp): back to the value at the sweep's start, the growth's baseline.
-    if (growth != nullptr) {
-      for (int64_t s = lo; s < hi; ++s) restore_baseline(values, node[s], static_cast<StateId>(s));
-    } else {
-      for (int64_t s = lo; s < hi; ++s) node[s].indegree = 0;
-    }
-    barrier.wait();
+    // optimal_policy.cpp): back to the value at the sweep's start, the growth's baseline; the
+    // in-degree count starts from zero.
+    auto clear_owned = [&](int64_t s) {
+      if (growth != nullptr) {
+        restore_baseline(values, node[s], static_cast<StateId>(s));
+      } else {
+        node[s].indegree = 0;
+      }
+    };
     // In-degrees. Each member counts the successors of its own states into a 16-bit array of
     // its own, then sums every member's counts of the states it owns. (Atomic increments would
     // be full memory barriers, each waiting for its cache miss.) A count that wraps, at 65,536
@@ -117,6 +119,7 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
     int64_t leaves = 0;
     if (members > 1 && !wrapped.load(std::memory_order_relaxed)) {
       for (int64_t s = lo; s < hi; ++s) {
+        clear_owned(s);
         uint32_t count = 0;
         for (int k = 0; k < members; ++k) {
           count += partial_counts[static_cast<size_t>(k) * static_cast<size_t>(n) +
@@ -128,6 +131,8 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
     } else {
       // Exact: each member reads every state's successor and counts the predecessors of the
       // states it owns; the increments of states it does not own go to a dummy, not a branch.
+      for (int64_t s = lo; s < hi; ++s) clear_owned(s);
+      barrier.wait();
       uint32_t dummy = 0;
       const auto owned = static_cast<uint64_t>(hi - lo);
       for (int64_t s = 0; s < n; ++s) {
@@ -229,14 +234,36 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
         order[peeled] = t;
         peeled += left == 0;
       }
-      // What is left (indegree > 0) lies on cycles, each visited here once, from its
-      // lowest-numbered state, and recorded after the peeled states.
+    }
+    // What is left (indegree > 0) lies on cycles. Each member lists its states on cycles, in
+    // order, in its part of the scratch (the outboxes are done with); member 0 then values each
+    // cycle once, from its lowest-numbered state, and records it after the peeled states.
+    if (members > 1) {
+      barrier.wait();
+      StateId* on_cycles = outbox + lo;
+      int64_t found = 0;
+      for (int64_t s = lo; s < hi; ++s) {
+        on_cycles[found] = static_cast<StateId>(s);
+        found += node[s].indegree != 0;
+      }
+      next_count[m] = found;
+      barrier.wait();
+    }
+    if (m == 0) {
       int64_t at = peeled;
-      for (int64_t s = 0; s < n; ++s) {
-        if (node[s].indegree == 0) continue;
-        const int64_t len = value_cycle(gamma, static_cast<StateId>(s), node, order + at, set);
+      auto cycle_from = [&](StateId s) {
+        if (node[s].indegree == 0) return;  // on a cycle valued already
+        const int64_t len = value_cycle(gamma, s, node, order + at, set);
         ws.cycle_lengths.push_back(static_cast<uint32_t>(len));
         at += len;
+      };
+      if (members > 1) {
+        for (int k = 0; k < members; ++k) {
+          const StateId* list = outbox + first_owned[k];
+          for (int64_t i = 0; i < next_count[k]; ++i) cycle_from(list[i]);
+        }
+      } else {
+        for (int64_t s = 0; s < n; ++s) cycle_from(static_cast<StateId>(s));
       }
       assert(at == n);
       // Peeled states, successors first: the small rounds, then the large ones by the team.
