@@ -19,6 +19,7 @@ void SolveWorkspace::prepare(const Mdp& mdp) {
   edge_rewards.resize(mdp.num_edges());
   growth_classes.resize(mdp.num_states());
   slack.resize(mdp.num_states());
+  grown_bits.resize(static_cast<size_t>((mdp.num_states() + 63) / 64));
   evaluation.prepare(mdp.num_states());
 }
 
@@ -133,7 +134,7 @@ inline uint32_t float_bits_above(double x) {
 int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& policy,
                 EvaluationWorkspace& eval, std::vector<TiePick>& ties,
                 const std::vector<int>& priority, const ValueGrowth& growth, const uint8_t* classes,
-                float* slack, bool late, int64_t* processed) {
+                const uint64_t* grown_bits, float* slack, bool late, int64_t* processed) {
   assert(!late || classes != nullptr);
   const double gamma = mdp.gamma();
   const uint64_t* offsets = mdp.row_offsets().data();
@@ -153,6 +154,14 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
   parallel_for(0, mdp.num_states(), [&](int64_t b, int64_t e) {
     // Lowers slack[s] by its successors' growth bound; true when s is skipped.
     auto settled = [&](int64_t s) {
+      if (grown_bits != nullptr) {
+        uint64_t any = 0;
+        for (uint64_t edge = offsets[s]; edge < offsets[s + 1]; ++edge) {
+          const StateId t = next[edge];
+          any |= grown_bits[t >> 6] >> (t & 63);
+        }
+        if ((any & 1) == 0) return slack[s] > tol;  // no successor grew: the slack stands
+      }
       uint8_t top = 0;
       for (uint64_t edge = offsets[s]; edge < offsets[s + 1]; ++edge) {
         top = std::max(top, classes[next[edge]]);
@@ -262,6 +271,21 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
   return changed.load();
 }
 
+// bits[s / 64] bit s % 64 = (classes[s] != kNone), for every state.
+void mark_grown(const LargeVector<uint8_t>& classes, std::vector<uint64_t>& bits) {
+  const auto n = static_cast<int64_t>(classes.size());
+  parallel_for(0, static_cast<int64_t>(bits.size()), [&](int64_t b, int64_t e) {
+    for (int64_t word = b; word < e; ++word) {
+      uint64_t x = 0;
+      const int64_t first = word * 64, count = std::min<int64_t>(64, n - first);
+      for (int64_t j = 0; j < count; ++j) {
+        x |= static_cast<uint64_t>(classes[first + j] != ValueGrowth::kNone) << j;
+      }
+      bits[word] = x;
+    }
+  });
+}
+
 // Cold start: the myopic policy, argmax_a r(s, a). A far better start than an arbitrary action.
 void greedy_on_reward(const Mdp& mdp, const double* r, Policy& policy) {
   const uint64_t* offsets = mdp.row_offsets().data();
@@ -294,6 +318,7 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   solution.evaluation_seconds = solution.improvement_seconds = 0.0;
   solution.states_processed = 0;
   solution.incremental_evaluations = 0;
+  solution.bitmap_sweeps = 0;
 
   auto t = Clock::now();
   ws.prepare(mdp);
@@ -323,6 +348,11 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   const double value_bound = max_reward / (1.0 - mdp.gamma());
   const double rounding = 64 * std::numeric_limits<double>::epsilon() * value_bound;
   const ValueGrowth growth(std::max({tol / 256, rounding, 1e-300}), rounding);
+  // Once few states grow, a sweep first reads one bit per successor (a bitmap of n / 8 bytes,
+  // which stays in the fastest caches) and looks at the classes only of states with a grown
+  // successor.
+  const int64_t few_grown = n / 16;
+  bool few_grew = false;
   int64_t switched = n;
   int iterations = 0;
   while (true) {
@@ -335,23 +365,29 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
     // changed (unless that turns out to be too much).
     const bool check = iterations > 0 && switched < check_below;
     const bool late = check && switched < late_below && ws.evaluation.has_order;
+    solution.bitmap_sweeps += check && few_grew;
     ++iterations;
     t = Clock::now();
     switched = improve(mdp, r, solution.values.data(), tol, solution.policy, ws.evaluation, ws.ties,
                        priority, growth, check ? ws.growth_classes.data() : nullptr,
-                       ws.slack.data(), late, &solution.states_processed);
+                       check && few_grew ? ws.grown_bits.data() : nullptr, ws.slack.data(), late,
+                       &solution.states_processed);
     solution.improvement_seconds += since(t);
     if (switched == 0) break;
     const auto te = Clock::now();
     // Growth classes only for a sweep that will check them.
     const ValueGrowth* grow = switched < check_below ? &growth : nullptr;
-    if (late && evaluate_switched(mdp.gamma(), solution.values, ws.evaluation, max_dirty, grow,
-                                  ws.growth_classes.data()) >= 0) {
+    int64_t grown = late ? evaluate_switched(mdp.gamma(), solution.values, ws.evaluation,
+                                             max_dirty, grow, ws.growth_classes.data())
+                         : -1;
+    if (grown >= 0) {
       ++solution.incremental_evaluations;
     } else {
-      evaluate_gathered(mdp.gamma(), solution.values, ws.evaluation, grow,
-                        ws.growth_classes.data());
+      grown = evaluate_gathered(mdp.gamma(), solution.values, ws.evaluation, grow,
+                                ws.growth_classes.data());
     }
+    few_grew = grow != nullptr && grown <= few_grown;
+    if (few_grew) mark_grown(ws.growth_classes, ws.grown_bits);
     solution.evaluation_seconds += since(te);
   }
   // V is optimal: the last sweep's tie-breaking picks complete the policy.

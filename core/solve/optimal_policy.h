@@ -53,6 +53,7 @@ struct Solution {
   int iterations = 0;                // improvement sweeps
   int64_t states_processed = 0;      // over all sweeps: states whose Q-values were read
   int incremental_evaluations = 0;   // evaluations that re-valued only what switches changed
+  int bitmap_sweeps = 0;             // sweeps that first read one bit per successor: grew or not
   double seconds = 0.0;              // whole solve, of which:
   double reward_seconds = 0.0;       //   computing w . Phi per edge
   double evaluation_seconds = 0.0;   //   exact policy evaluations
@@ -71,6 +72,7 @@ struct SolveWorkspace {
   std::vector<TiePick> ties;            // the last sweep's tie-breaking picks (rare)
   LargeVector<uint8_t> growth_classes;  // per state: how much its value grew (value_growth.h)
   LargeVector<float> slack;             // per state: a lower bound on its margin to switching
+  std::vector<uint64_t> grown_bits;     // per state, one bit: its class is not "no growth"
   EvaluationWorkspace evaluation;
 
   // Sizes and touches every array for mdp up front (the page faults of ~200 MB cost more than

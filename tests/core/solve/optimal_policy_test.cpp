@@ -295,8 +295,10 @@ TEST_CASE("sweeps skip the states their bounds settle, and the solution stays op
   w[0] += 0.01;
   REQUIRE(solve_into(mdp, w, {}, ws, sol, true).ok());
   CHECK(sol.states_processed < 2 * n);
-  // Its late sweeps switch few states, and the evaluations after them are incremental.
+  // Its late sweeps switch few states, the evaluations after them are incremental, and the
+  // sweeps after those first read which successors grew, one bit each.
   CHECK(sol.incremental_evaluations > 0);
+  CHECK(sol.bitmap_sweeps > 0);
   CHECK(bellman_violations(mdp, w, sol, tol * 1.1) == 0);
   Result<Solution> cold = solve(mdp, w);
   REQUIRE(cold.ok());
