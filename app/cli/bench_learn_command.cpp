@@ -1,6 +1,7 @@
 // `styleirl bench learn`: the learners on a random MDP (core/mdp/random_mdp.h) whose expert is
 // optimal for no reward: a recorded random walk (uniformly random actions) from the start
-// state, long enough that gamma^T < 1e-6. One JSON line per learner: iterations, final
+// state, long enough that gamma^T < 1e-6; or, with --expert styled, a walk that follows the
+// optimal policy of a hidden reward and slips to a random action one step in five. One JSON line per learner: iterations, final
 // distance, seconds solving and in geometry, hull size, peak memory. With --refine, one more
 // line: Convex AL re-learning after one added example (Section 4.4) against learning the
 // combined problem from scratch: the time for the refined learner (four walks learned, a fifth
@@ -9,6 +10,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
@@ -17,6 +19,7 @@
 #include "core/learn/convex_learner.h"
 #include "core/learn/make_learner.h"
 #include "core/mdp/random_mdp.h"
+#include "core/solve/optimal_policy.h"
 #include "core/util/memory_usage.h"
 #include "core/util/parallel.h"
 
@@ -24,13 +27,20 @@ namespace styleirl::cli {
 
 namespace {
 
-Trajectory random_walk(const Mdp& mdp, StateId start, int64_t steps, uint64_t seed) {
+// A walk of the expert: uniformly random actions, or, with a style (the optimal policy of a
+// hidden reward), the style's action except for a random slip one step in five, as a
+// designer's recorded demonstration of a style has.
+constexpr double kSlip = 0.2;
+
+Trajectory random_walk(const Mdp& mdp, StateId start, int64_t steps, uint64_t seed,
+                       const Policy* style = nullptr) {
   SplitMix64 rng(seed);
   Trajectory t;
   t.steps.reserve(static_cast<size_t>(steps));
   StateId s = start;
   for (int64_t i = 0; i < steps; ++i) {
-    const int a = static_cast<int>(rng.below(static_cast<uint64_t>(mdp.num_actions(s))));
+    int a = static_cast<int>(rng.below(static_cast<uint64_t>(mdp.num_actions(s))));
+    if (style != nullptr && rng.uniform() >= kSlip) a = (*style)[s];
     t.steps.push_back({s, a});
     s = mdp.next(mdp.first_edge(s) + static_cast<EdgeId>(a));
   }
@@ -48,7 +58,7 @@ std::string mb(size_t bytes) { return json_number(static_cast<double>(bytes) / 1
 Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out) {
   Result<Options> o = Options::parse(args,
                                      {"states", "actions", "features", "seed", "gamma", "max-iter",
-                                      "patience", "length", "learners"},
+                                      "patience", "length", "learners", "expert"},
                                      {"refine"});
   if (!o) return Error{o.error()};
   RandomMdpSpec defaults;
@@ -81,13 +91,37 @@ Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out) 
     }
   }
 
+  Result<std::optional<std::string>> expert_kind = o->single("expert");
+  if (!expert_kind) return Error{expert_kind.error()};
+  const std::string kind = expert_kind->value_or("walk");
+  if (kind != "walk" && kind != "styled") {
+    return Error{"--expert must be walk or styled, not '" + kind + "'"};
+  }
+
   auto t = std::chrono::steady_clock::now();
   Result<Mdp> mdp = make_random_mdp(spec);
   if (!mdp) return Error{mdp.error()};
   const double build_seconds = seconds_since(t);
+  // The hidden style: the optimal policy of a unit w* with uniform [-1, 1] components.
+  std::optional<Solution> style;
+  if (kind == "styled") {
+    SplitMix64 rng(spec.seed * 31 + 5);
+    std::vector<double> w_star(static_cast<size_t>(spec.features));
+    double norm = 0.0;
+    for (double& x : w_star) {
+      x = 2.0 * rng.uniform() - 1.0;
+      norm += x * x;
+    }
+    for (double& x : w_star) x /= std::sqrt(norm);
+    Result<Solution> solved = solve(*mdp, w_star);
+    if (!solved) return Error{solved.error()};
+    style = std::move(*solved);
+  }
+  const Policy* style_policy = style ? &style->policy : nullptr;
   const StateId start = mdp->start_states().front();
-  const Example expert{&*mdp, random_walk(*mdp, start, *length, spec.seed * 7919 + 1),
-                       "random walk"};
+  const Example expert{&*mdp,
+                       random_walk(*mdp, start, *length, spec.seed * 7919 + 1, style_policy),
+                       style ? "styled walk" : "random walk"};
   Result<LearningProblem> problem = LearningProblem::create({expert});
   if (!problem) return Error{problem.error()};
   LearnerOptions options;
@@ -97,7 +131,8 @@ Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out) 
   auto common = [&](std::ostream& s) {
     s << "\"states\": " << mdp->num_states() << ", \"actions\": " << spec.actions
       << ", \"features\": " << spec.features << ", \"gamma\": " << json_number(spec.gamma)
-      << ", \"seed\": " << spec.seed << ", \"expert_steps\": " << *length
+      << ", \"seed\": " << spec.seed << ", \"expert\": " << json_string(kind)
+      << ", \"expert_steps\": " << *length
       << ", \"threads\": " << worker_count()
       << ", \"mdp_build_seconds\": " << json_number(build_seconds)
       << ", \"mdp_mb\": " << mb(mdp->array_bytes());
@@ -151,7 +186,8 @@ Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out) 
     SplitMix64 rng(spec.seed ^ 0xabcdefULL);
     auto walk_from_random_state = [&](uint64_t salt) {
       const StateId s = static_cast<StateId>(rng.below(static_cast<uint64_t>(mdp->num_states())));
-      return Example{&*mdp, random_walk(*mdp, s, *length, spec.seed * 104729 + salt), "walk"};
+      return Example{&*mdp, random_walk(*mdp, s, *length, spec.seed * 104729 + salt, style_policy),
+                     "walk"};
     };
     std::vector<Example> known = {expert};
     for (uint64_t i = 0; i < 3; ++i) known.push_back(walk_from_random_state(3 + i));

@@ -54,8 +54,9 @@ const std::vector<Command>& commands() {
        run_compare},
       {{"bench", "learn"},
        "bench learn --states N --actions A --features K [--seed S] [--gamma G] [--max-iter N] "
-       "[--patience N] [--learners L1,...] [--refine]",
-       "each learner on a random MDP with a random-walk expert (one JSON line per learner)",
+       "[--patience N] [--learners L1,...] [--expert walk|styled] [--refine]",
+       "each learner on a random MDP with a random-walk (or styled) expert (one JSON line per "
+       "learner)",
        run_bench_learn},
       {{"motion", "info"},
        "motion info FILE... [--units U] [--up AXIS] [--keep-tpose] ...",

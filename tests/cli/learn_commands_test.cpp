@@ -144,3 +144,20 @@ TEST_CASE("bench learn prints one JSON line per learner", "[cli][bench]") {
   CHECK(rows[3]["refine_seconds"].get<double>() >= 0.0);
   CHECK(rows[3].contains("scratch_seconds"));
 }
+
+TEST_CASE("bench learn with a styled expert learns a style with slips", "[cli][bench]") {
+  // The styled expert follows a hidden reward's optimal policy except for random slips, so it
+  // is far closer to a deterministic policy than a random walk is.
+  auto distance = [](const std::string& expert) {
+    Run r = run({"bench", "learn", "--states", "2000", "--actions", "4", "--features", "3",
+                 "--max-iter", "30", "--learners", "convex", "--expert", expert});
+    REQUIRE(r.code == 0);
+    const json row = json::parse(r.out);
+    CHECK(row["expert"] == expert);
+    return row["distance"].get<double>();
+  };
+  CHECK(distance("styled") < 0.75 * distance("walk"));  // 3.1 against 6.4 here
+  Run bad = run({"bench", "learn", "--states", "300", "--expert", "perfect"});
+  CHECK(bad.code != 0);
+  CHECK(bad.err.find("--expert must be walk or styled") != std::string::npos);
+}
