@@ -30,6 +30,23 @@ int team_size(const EvaluationWorkspace& ws, int64_t n) {
 int64_t scratch_size(int64_t n, int members) {
   return std::max<int64_t>(n, (n * members + 1) / 2);
 }
+
+// The values of the policy graph the last evaluation ordered, along that order: each cycle from
+// its first (lowest-numbered) state, then the peeled states, successors first. The same
+// arithmetic as evaluate_gathered, so the same values, without counting or peeling.
+void value_along_order(double gamma, std::span<double> values, EvaluationWorkspace& ws) {
+  Node* node = ws.nodes.data();
+  StateId* order = ws.order.data();
+  ValueSetter set{values, nullptr, nullptr};
+  int64_t at = ws.peeled;
+  for (const uint32_t len : ws.cycle_lengths) {
+    // Walks the cycle from its first state, rewriting the same states in the same order.
+    [[maybe_unused]] const int64_t walked = value_cycle(gamma, order[at], node, order + at, set);
+    assert(walked == len);
+    at += len;
+  }
+  for (int64_t i = ws.peeled - 1; i >= 0; --i) set.from_successor(node, gamma, order[i]);
+}
 }  // namespace
 
 void EvaluationWorkspace::prepare(int64_t n) {
@@ -51,16 +68,26 @@ void evaluate_policy(const Mdp& mdp, std::span<const double> edge_rewards, const
   ws.prepare(n);
   EvaluationWorkspace::Node* node = ws.nodes.data();
 
-  // Gather the policy's successor and reward per state (parallel).
+  // Gather the policy's successor and reward per state (parallel), noting whether every
+  // successor is the one the nodes held: then the policy graph is the one the last evaluation
+  // ordered (as in a warm re-solve's first evaluation: the same policy, new rewards).
+  std::atomic<bool> same_graph{ws.has_order};
   parallel_for(0, n, [&](int64_t b, int64_t e) {
+    bool same = true;
     for (int64_t s = b; s < e; ++s) {
       assert(policy[s] >= 0 && policy[s] < mdp.num_actions(static_cast<StateId>(s)));
       const EdgeId edge = mdp.first_edge(static_cast<StateId>(s)) + static_cast<EdgeId>(policy[s]);
       node[s].reward = edge_rewards[edge];
+      same &= node[s].succ == mdp.next(edge);
       node[s].succ = mdp.next(edge);
     }
+    if (!same) same_graph.store(false, std::memory_order_relaxed);
   });
-  (void)evaluate_gathered(gamma, values, ws);
+  if (same_graph.load(std::memory_order_relaxed)) {
+    value_along_order(gamma, values, ws);
+  } else {
+    (void)evaluate_gathered(gamma, values, ws);
+  }
 }
 
 int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWorkspace& ws,

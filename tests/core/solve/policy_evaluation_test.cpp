@@ -288,3 +288,34 @@ TEST_CASE("team evaluations count a hub's predecessors past 16 bits", "[solve]")
     check_order(ws);
   }
 }
+
+TEST_CASE("re-evaluating the same policy under new rewards reuses the order, exactly",
+          "[solve]") {
+  // A warm re-solve evaluates its start policy under new rewards: the graph is the one the
+  // last evaluation ordered, so only the values are recomputed. They must equal path
+  // following's; a different policy must not reuse the order.
+  const Mdp mdp = random_test_mdp(100000, 4, 3, 9);
+  const int64_t n = mdp.num_states();
+  std::vector<double> r(mdp.num_edges());
+  compute_rewards(mdp, random_weights(9, 3), r);
+  SplitMix64 rng(6);
+  Policy pi(n);
+  for (int64_t s = 0; s < n; ++s) pi[s] = static_cast<int32_t>(rng.below(4));
+  EvaluationWorkspace ws;
+  std::vector<double> values(n);
+  evaluate_policy(mdp, r, pi, values, ws);
+  REQUIRE(values == path_values(mdp, r, pi));
+  // A full evaluation rewrites the peeling rounds; reusing the order leaves them be.
+  ws.rounds = {-1};
+  compute_rewards(mdp, random_weights(10, 3), r);
+  evaluate_policy(mdp, r, pi, values, ws);
+  CHECK(values == path_values(mdp, r, pi));
+  CHECK(ws.rounds == std::vector<int64_t>{-1});
+  check_order(ws);
+  // One state switched: a full evaluation.
+  pi[12345] = (pi[12345] + 1) % 4;
+  evaluate_policy(mdp, r, pi, values, ws);
+  CHECK(values == path_values(mdp, r, pi));
+  CHECK(ws.rounds != std::vector<int64_t>{-1});
+  check_order(ws);
+}
