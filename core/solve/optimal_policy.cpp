@@ -335,13 +335,16 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   };
   evaluate();
   // Gauss-Seidel sweeps that skip every state whose margin provably outlasts its successors'
-  // value growth (improve). While most states switch, few could be skipped, so the check is
-  // left out until a sweep switches fewer than a quarter of them.
+  // value growth (improve). The check reads a class per successor, which costs nearly what a
+  // full sweep's value reads do once the classes (n bytes) outgrow the core's cache, and the
+  // evaluation before it classifies every growth; it pays once it skips most states, so it
+  // waits until a sweep switches fewer than n / 64 states. (From n / 4, the earlier rule, cold
+  // solves took 15-25 % longer here: 0.5 M and 1 M states, 512 KB of L2 a core.)
   const std::vector<int> priority = priority_order(params, mdp.num_features());
-  const int64_t check_below = n / 4;
-  // Late sweeps (incremental evaluations after them) once a sweep switches fewer than n / 16
-  // states, which after a 1 % change of w is the second sweep; an incremental evaluation gives
-  // up when more than n / 16 states need re-valuing (one switch at a hub can reach most).
+  const int64_t check_below = n / 64;
+  // Late sweeps (incremental evaluations after them) once a checked sweep follows one that
+  // switched fewer than n / 16 states (so from n / 64 on); an incremental evaluation gives up
+  // when more than n / 16 states need re-valuing (one switch at a hub can reach most).
   const int64_t late_below = n / 16, max_dirty = std::max<int64_t>(n / 16, 1);
   // Growth classes resolve down to a 256th of the tie tolerance; decreases up to 64 ulps of
   // the largest |V| are rounding (exact policy iteration never lowers a value).
