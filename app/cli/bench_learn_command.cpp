@@ -1,12 +1,12 @@
 // `styleirl bench learn`: the learners on a random MDP (core/mdp/random_mdp.h) whose expert is
 // optimal for no reward: a recorded random walk (uniformly random actions) from the start
 // state, long enough that gamma^T < 1e-6; or, with --expert styled, a walk that follows the
-// optimal policy of a hidden reward and slips to a random action one step in five. One JSON line per learner: iterations, final
-// distance, seconds solving and in geometry, hull size, peak memory. With --refine, one more
-// line: Convex AL re-learning after one added example (Section 4.4) against learning the
-// combined problem from scratch: the time for the refined learner (four walks learned, a fifth
-// added, its known policies extended to it, then resumed) to get within 1 % of the distance the
-// from-scratch run on all five reaches in --max-iter iterations.
+// optimal policy of a hidden reward and slips to a random action one step in five. One JSON line
+// per learner: iterations, final distance, seconds solving and in geometry, hull size, peak memory.
+// With --refine, one more line: Convex AL re-learning after one added example (Section 4.4) against
+// learning the combined problem from scratch: the time for the refined learner (four walks learned,
+// a fifth added, its known policies extended to it, then resumed) to get within 1 % of the distance
+// the from-scratch run on all five reaches in --max-iter iterations.
 
 #include <chrono>
 #include <cmath>
@@ -119,8 +119,7 @@ Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out) 
   }
   const Policy* style_policy = style ? &style->policy : nullptr;
   const StateId start = mdp->start_states().front();
-  const Example expert{&*mdp,
-                       random_walk(*mdp, start, *length, spec.seed * 7919 + 1, style_policy),
+  const Example expert{&*mdp, random_walk(*mdp, start, *length, spec.seed * 7919 + 1, style_policy),
                        style ? "styled walk" : "random walk"};
   Result<LearningProblem> problem = LearningProblem::create({expert});
   if (!problem) return Error{problem.error()};
@@ -132,8 +131,7 @@ Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out) 
     s << "\"states\": " << mdp->num_states() << ", \"actions\": " << spec.actions
       << ", \"features\": " << spec.features << ", \"gamma\": " << json_number(spec.gamma)
       << ", \"seed\": " << spec.seed << ", \"expert\": " << json_string(kind)
-      << ", \"expert_steps\": " << *length
-      << ", \"threads\": " << worker_count()
+      << ", \"expert_steps\": " << *length << ", \"threads\": " << worker_count()
       << ", \"mdp_build_seconds\": " << json_number(build_seconds)
       << ", \"mdp_mb\": " << mb(mdp->array_bytes());
   };

@@ -380,8 +380,8 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
     const auto te = Clock::now();
     // Growth classes only for a sweep that will check them.
     const ValueGrowth* grow = switched < check_below ? &growth : nullptr;
-    int64_t grown = late ? evaluate_switched(mdp.gamma(), solution.values, ws.evaluation,
-                                             max_dirty, grow, ws.growth_classes.data())
+    int64_t grown = late ? evaluate_switched(mdp.gamma(), solution.values, ws.evaluation, max_dirty,
+                                             grow, ws.growth_classes.data())
                          : -1;
     if (grown >= 0) {
       ++solution.incremental_evaluations;

@@ -27,13 +27,12 @@ int team_size(const EvaluationWorkspace& ws, int64_t n) {
 }
 // A team's scratch: room for each member's outbox (n StateIds in all) and, before them, for
 // each member's 16-bit in-degree counts of all n states.
-int64_t scratch_size(int64_t n, int members) {
-  return std::max<int64_t>(n, (n * members + 1) / 2);
-}
+int64_t scratch_size(int64_t n, int members) { return std::max<int64_t>(n, (n * members + 1) / 2); }
 
 // The values of the policy graph the last evaluation ordered, along that order: each cycle from
 // its first (lowest-numbered) state, then the peeled states, successors first. The same
-// arithmetic as evaluate_gathered, so the same values, without counting or peeling.
+// arithmetic as evaluate_gathered, so the same values, without counting or peeling. Like every
+// evaluation it leaves each in-degree zero (a sweep may have left its raise there).
 void value_along_order(double gamma, std::span<double> values, EvaluationWorkspace& ws) {
   Node* node = ws.nodes.data();
   StateId* order = ws.order.data();
@@ -45,7 +44,10 @@ void value_along_order(double gamma, std::span<double> values, EvaluationWorkspa
     assert(walked == len);
     at += len;
   }
-  for (int64_t i = ws.peeled - 1; i >= 0; --i) set.from_successor(node, gamma, order[i]);
+  for (int64_t i = ws.peeled - 1; i >= 0; --i) {
+    set.from_successor(node, gamma, order[i]);
+    node[order[i]].indegree = 0;
+  }
 }
 }  // namespace
 
@@ -173,6 +175,8 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
     }
     next_count[m] = leaves;
     barrier.wait();
+    // The leaves: round 0 of the peeling, in member order. Branch-free append: a slot is
+    // written for every state and kept only when its count is zero.
     {
       int64_t at = 0;
       for (int k = 0; k < m; ++k) at += next_count[k];

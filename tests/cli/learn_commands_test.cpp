@@ -90,26 +90,27 @@ TEST_CASE("learn reports bad input in one line", "[cli][learn]") {
     return r.err;
   };
   CHECK(error({"learn", "--mdp", kMdp}).find("--mdp FILE --demos FILE pair") != std::string::npos);
-  CHECK(error({"learn", "--mdp", kMdp, "--demos", kDemos, "--mdp", kMdp})
-            .find("come in pairs") != std::string::npos);
+  CHECK(error({"learn", "--mdp", kMdp, "--demos", kDemos, "--mdp", kMdp}).find("come in pairs") !=
+        std::string::npos);
   CHECK(error({"learn", "--mdp", kMdp, "--demos", kDemos, "--algo", "gradient"})
             .find("unknown learner 'gradient'") != std::string::npos);
   CHECK(error({"learn", "--mdp", kMdp, "--demos", kDemos, "--horizon", "forever"})
             .find("--horizon") != std::string::npos);
-  CHECK(error({"learn", "--mdp", kMdp, "--demos", kDemos, "--max-iter", "0"})
-            .find("--max-iter") != std::string::npos);
+  CHECK(error({"learn", "--mdp", kMdp, "--demos", kDemos, "--max-iter", "0"}).find("--max-iter") !=
+        std::string::npos);
   CHECK(error({"learn", "--mdp", kMdp, "--demos", kDemos, "--initial", "1,2"})
             .find("initial_weights has 2 entries") != std::string::npos);
-  CHECK(error({"learn", "--mdp", "/nonexistent.json", "--demos", kDemos})
-            .find("/nonexistent.json") != std::string::npos);
+  CHECK(
+      error({"learn", "--mdp", "/nonexistent.json", "--demos", kDemos}).find("/nonexistent.json") !=
+      std::string::npos);
   // Demonstrations that do not fit the MDP: a random MDP's demos against the grid world.
   CHECK(error({"learn", "--mdp", kMdp, "--demos", kMdp}).find(kMdp) != std::string::npos);
 }
 
 TEST_CASE("compare prints the table and the best-distance curves", "[cli][compare]") {
   const fs::path out = fs::temp_directory_path() / "styleirl_compare_cli_test.json";
-  Run r = run({"compare", "--mdp", kMdp, "--demos", kDemos, "--max-iter", "12", "--out",
-               out.string()});
+  Run r =
+      run({"compare", "--mdp", kMdp, "--demos", kDemos, "--max-iter", "12", "--out", out.string()});
   REQUIRE(r.code == 0);
   CHECK(r.out.find("learner     iterations  best distance") == 0);
   for (const char* name : {"convex", "projection", "maxmargin"}) {

@@ -289,8 +289,7 @@ TEST_CASE("team evaluations count a hub's predecessors past 16 bits", "[solve]")
   }
 }
 
-TEST_CASE("re-evaluating the same policy under new rewards reuses the order, exactly",
-          "[solve]") {
+TEST_CASE("re-evaluating the same policy under new rewards reuses the order, exactly", "[solve]") {
   // A warm re-solve evaluates its start policy under new rewards: the graph is the one the
   // last evaluation ordered, so only the values are recomputed. They must equal path
   // following's; a different policy must not reuse the order.
