@@ -25,6 +25,9 @@ int team_size(const EvaluationWorkspace& ws, int64_t n) {
   return static_cast<int>(
       std::clamp<int64_t>(ws.threads > 0 ? ws.threads : worker_count(), 1, n / kTeamRound));
 }
+// A 16-bit in-degree counter kept in the team's scratch of StateIds.
+typedef uint16_t __attribute__((__may_alias__)) AliasingCount;
+
 // A team's scratch: room for each member's outbox (n StateIds in all) and, before them, for
 // each member's 16-bit in-degree counts of all n states.
 int64_t scratch_size(int64_t n, int members) { return std::max<int64_t>(n, (n * members + 1) / 2); }
@@ -101,9 +104,11 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
   const int members = team_size(ws, n);
   if (members > 1) ws.scratch.resize(scratch_size(n, members));
   // The scratch holds the members' 16-bit partial in-degrees first, their outboxes later (the
-  // two uses are separated by barriers, which no access is moved across).
+  // two uses are separated by barriers). The counters are read and written through a type that
+  // may alias the StateIds (GCC's and Clang's may_alias), so type-based alias analysis cannot
+  // reorder the two uses; packing two counters into each StateId instead was 2-10 % slower.
   StateId* outbox = ws.scratch.data();
-  auto* partial_counts = reinterpret_cast<uint16_t*>(ws.scratch.data());
+  auto* partial_counts = reinterpret_cast<AliasingCount*>(ws.scratch.data());
   std::atomic<bool> wrapped{false};
   std::vector<ValueSetter> setters(members, ValueSetter{values, growth, classes});
   ws.rounds.clear();
@@ -138,8 +143,8 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
     // be full memory barriers, each waiting for its cache miss.) A count that wraps, at 65,536
     // predecessors among one member's states, sends the team to the exact count below.
     if (members > 1) {
-      uint16_t* mine = partial_counts + static_cast<size_t>(m) * static_cast<size_t>(n);
-      std::memset(mine, 0, static_cast<size_t>(n) * sizeof(uint16_t));
+      AliasingCount* mine = partial_counts + static_cast<size_t>(m) * static_cast<size_t>(n);
+      std::memset(mine, 0, static_cast<size_t>(n) * sizeof(AliasingCount));
       int64_t wraps = 0;
       for (int64_t s = lo; s < hi; ++s) wraps += ++mine[node[s].succ] == 0;
       if (wraps != 0) wrapped.store(true, std::memory_order_relaxed);
