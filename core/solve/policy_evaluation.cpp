@@ -19,7 +19,8 @@ constexpr int64_t kTeamBelow = int64_t{1} << 16;
 constexpr int64_t kTeamRound = 4096;
 
 // The team for n states: ws.threads (or worker_count()) threads, at most one per kTeamRound
-// states (each member reads every successor to count in-degrees), or 1 below kTeamBelow.
+// states (each member clears a counter for every state to count in-degrees), or 1 below
+// kTeamBelow.
 int team_size(const EvaluationWorkspace& ws, int64_t n) {
   if (n < kTeamBelow) return 1;
   return static_cast<int>(
