@@ -125,29 +125,24 @@ inline uint32_t float_bits_above(double x) {
 // recovers the value at the start of the sweep to classify the growth. (Every indegree is zero
 // after an evaluation, so skipped states read as not raised.)
 //
-// A late sweep (`late`, with classes) prepares an incremental evaluation (evaluate_switched):
-// it raises only the values of the states that switch, so every other value stays the last
+// A sweep with classes is late: it prepares an incremental evaluation (evaluate_switched). It
+// raises only the values of the states that switch, so every other value stays the last
 // evaluation's exact one, marks the switched states in eval.marks, and keeps eval.order intact.
 // (It gives up the Gauss-Seidel raises of states that keep their action, which matter little
-// once few states switch.)
+// once few states switch.) It decides inline whether to skip a state: most are skipped, so the
+// branch is predictable.
 // Returns the number of switched states; adds the number of processed states to *processed.
 int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& policy,
                 EvaluationWorkspace& eval, std::vector<TiePick>& ties,
                 const std::vector<int>& priority, const ValueGrowth& growth, const uint8_t* classes,
-                const uint64_t* grown_bits, float* slack, bool late, int64_t* processed) {
-  assert(!late || classes != nullptr);
+                const uint64_t* grown_bits, float* slack, int64_t* processed) {
+  assert(classes == nullptr || eval.has_order);
+  const bool late = classes != nullptr;
   const double gamma = mdp.gamma();
   const uint64_t* offsets = mdp.row_offsets().data();
   const StateId* next = mdp.next_states().data();
   EvaluationWorkspace::Node* node = eval.nodes.data();
   uint8_t* mark = eval.marks.data();
-  // Except in a late sweep, the states to process are listed per worker's range within its own
-  // part of the evaluation's order array (so the next evaluation must be a full one). Listing
-  // first and processing the list after keeps the unpredictable skip decision out of the loop
-  // that gathers values: a mispredicted branch there would throw away the value loads in
-  // flight. A late sweep processes so few states that the branch is predictable.
-  StateId* work = eval.order.data();
-  if (classes != nullptr && !late) eval.has_order = false;
   std::atomic<int64_t> changed{0}, looked_at{0};
   ties.clear();
   std::mutex ties_mutex;
@@ -239,7 +234,7 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
         pick_ties();
       }
       count = e - b;
-    } else if (late) {
+    } else {
       for (int64_t from = b; from < e; from += kBlock) {
         const int64_t to = std::min(e, from + kBlock);
         for (int64_t s = from; s < to; ++s) {
@@ -247,16 +242,6 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
           process(static_cast<StateId>(s));
           ++count;
         }
-        pick_ties();
-      }
-    } else {
-      for (int64_t s = b; s < e; ++s) {
-        work[b + count] = static_cast<StateId>(s);
-        count += !settled(s);
-      }
-      for (int64_t from = b; from < b + count; from += kBlock) {
-        const int64_t to = std::min(b + count, from + kBlock);
-        for (int64_t i = from; i < to; ++i) process(work[i]);
         pick_ties();
       }
     }
@@ -342,10 +327,11 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   // solves took 15-25 % longer here: 0.5 M and 1 M states, 512 KB of L2 a core.)
   const std::vector<int> priority = priority_order(params, mdp.num_features());
   const int64_t check_below = n / 64;
-  // Late sweeps (incremental evaluations after them) once a checked sweep follows one that
-  // switched fewer than n / 16 states (so from n / 64 on); an incremental evaluation gives up
-  // when more than n / 16 states need re-valuing (one switch at a hub can reach most).
-  const int64_t late_below = n / 16, max_dirty = std::max<int64_t>(n / 16, 1);
+  // Every checked sweep is late (an incremental evaluation after it): it follows a sweep that
+  // switched fewer than n / 64 states, well below the n / 16 at which incremental evaluations
+  // stop paying. One gives up when more than n / 16 states need re-valuing (one switch at a
+  // hub can reach most).
+  const int64_t max_dirty = std::max<int64_t>(n / 16, 1);
   // Growth classes resolve down to a 256th of the tie tolerance; decreases up to 64 ulps of
   // the largest |V| are rounding (exact policy iteration never lowers a value).
   const double value_bound = max_reward / (1.0 - mdp.gamma());
@@ -364,25 +350,25 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
                    " sweeps (raise max_iterations)"};
     }
     // The first sweep of a solve has no slack or classes of this w to go by. Once few states
-    // switch, the sweep is late: the evaluation after it re-values only what those switches
-    // changed (unless that turns out to be too much).
+    // switch, the sweep checks, and is late: the evaluation after it re-values only what those
+    // switches changed (unless that turns out to be too much).
     const bool check = iterations > 0 && switched < check_below;
-    const bool late = check && switched < late_below && ws.evaluation.has_order;
-    solution.bitmap_sweeps += check && few_grew;
+    const bool bitmap = check && few_grew;
+    solution.bitmap_sweeps += bitmap;
     ++iterations;
     t = Clock::now();
     switched = improve(mdp, r, solution.values.data(), tol, solution.policy, ws.evaluation, ws.ties,
                        priority, growth, check ? ws.growth_classes.data() : nullptr,
-                       check && few_grew ? ws.grown_bits.data() : nullptr, ws.slack.data(), late,
+                       bitmap ? ws.grown_bits.data() : nullptr, ws.slack.data(),
                        &solution.states_processed);
     solution.improvement_seconds += since(t);
     if (switched == 0) break;
     const auto te = Clock::now();
     // Growth classes only for a sweep that will check them.
     const ValueGrowth* grow = switched < check_below ? &growth : nullptr;
-    int64_t grown = late ? evaluate_switched(mdp.gamma(), solution.values, ws.evaluation, max_dirty,
-                                             grow, ws.growth_classes.data())
-                         : -1;
+    int64_t grown = check ? evaluate_switched(mdp.gamma(), solution.values, ws.evaluation,
+                                              max_dirty, grow, ws.growth_classes.data())
+                          : -1;
     if (grown >= 0) {
       ++solution.incremental_evaluations;
     } else {
