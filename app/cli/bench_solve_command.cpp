@@ -97,7 +97,7 @@ Status run_bench_solve(const std::vector<std::string>& args, std::ostream& out) 
   if (Status s = solve_into(*mdp, w, {}, workspace, solution, /*warm=*/false); !s) return s;
   struct {
     double seconds, reward, evaluation, improvement;
-    int iterations, incremental;
+    int iterations, incremental, without_margins;
     int64_t processed;
   } const cold{solution.seconds,
                solution.reward_seconds,
@@ -105,6 +105,7 @@ Status run_bench_solve(const std::vector<std::string>& args, std::ostream& out) 
                solution.improvement_seconds,
                solution.iterations,
                solution.incremental_evaluations,
+               solution.sweeps_without_margins,
                solution.states_processed};
   // States whose Q-values the sweeps read, in full sweeps (the rest were settled by bounds).
   auto full_sweeps = [&](int64_t processed) {
@@ -135,6 +136,7 @@ Status run_bench_solve(const std::vector<std::string>& args, std::ostream& out) 
       << ", \"solve_iterations\": " << cold.iterations
       << ", \"solve_full_sweeps\": " << json_number(full_sweeps(cold.processed))
       << ", \"solve_incremental_evaluations\": " << cold.incremental
+      << ", \"solve_sweeps_without_margins\": " << cold.without_margins
       << ", \"solve_reward_seconds\": " << json_number(cold.reward)
       << ", \"solve_evaluation_seconds\": " << json_number(cold.evaluation)
       << ", \"solve_improvement_seconds\": " << json_number(cold.improvement)

@@ -131,12 +131,22 @@ inline uint32_t float_bits_above(double x) {
 // (It gives up the Gauss-Seidel raises of states that keep their action, which matter little
 // once few states switch.) It decides inline whether to skip a state: most are skipped, so the
 // branch is predictable.
+//
+// Without `margins` (an early sweep, where so many states switch that the next sweep cannot
+// be checked), the sweep finds only each state's best edge and its current action's Q, not
+// the best other Q: its loop over the edges, which waits on the value reads, has fewer
+// instructions, so more reads are in flight (sweeps 10-15 % faster). It then leaves every
+// slack at 0 and lists no ties, so the sweep after it must not check, and it cannot end
+// iteration. (The current Q is read before that loop: if another worker raises the value
+// in between, a switch may gain less than tol over the raised Q; it is still a step that
+// keeps the invariant, and only sweeps with margins can end iteration.)
 // Returns the number of switched states; adds the number of processed states to *processed.
 int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& policy,
                 EvaluationWorkspace& eval, std::vector<TiePick>& ties,
                 const std::vector<int>& priority, const ValueGrowth& growth, const uint8_t* classes,
-                const uint64_t* grown_bits, float* slack, int64_t* processed) {
+                const uint64_t* grown_bits, float* slack, int64_t* processed, bool margins) {
   assert(classes == nullptr || eval.has_order);
+  assert(margins || classes == nullptr);
   const bool late = classes != nullptr;
   const double gamma = mdp.gamma();
   const uint64_t* offsets = mdp.row_offsets().data();
@@ -193,23 +203,37 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
       }
       num_tied = 0;
     };
-    auto process = [&](StateId s) {
+    // Captures by value what the loop over edges reads: through references, the relaxed
+    // atomic reads of values made the compiler reload them on every edge.
+    auto process = [&, r, next, offsets, gamma, tol, value, margins](StateId s) {
       const uint64_t first = offsets[s], last = offsets[s + 1];
       uint64_t chosen = first + static_cast<uint64_t>(policy[s]);
       const double old = v[s];
-      // One pass of selects, not branches (the outcome is unpredictable): the best edge, the
-      // current action's Q, and the best Q of the other actions (for the margin).
       constexpr double kNone = -std::numeric_limits<double>::infinity();
       double current = 0.0, best = kNone, other = kNone;
       uint64_t best_edge = first;
-      for (uint64_t edge = first; edge < last; ++edge) {
-        const double q = r[edge] + gamma * value(next[edge]);
-        const bool is_chosen = edge == chosen;
-        current = is_chosen ? q : current;
-        other = std::max(other, is_chosen ? kNone : q);
-        const bool better = q > best;
-        best = better ? q : best;
-        best_edge = better ? edge : best_edge;
+      if (margins) {
+        // One pass of selects, not branches (the outcome is unpredictable): the best edge,
+        // the current action's Q, and the best Q of the other actions (for the margin).
+        for (uint64_t edge = first; edge < last; ++edge) {
+          const double q = r[edge] + gamma * value(next[edge]);
+          const bool is_chosen = edge == chosen;
+          current = is_chosen ? q : current;
+          other = std::max(other, is_chosen ? kNone : q);
+          const bool better = q > best;
+          best = better ? q : best;
+          best_edge = better ? edge : best_edge;
+        }
+      } else {
+        // The best edge only; the best other Q is known when the best edge is not the chosen.
+        current = r[chosen] + gamma * value(next[chosen]);
+        for (uint64_t edge = first; edge < last; ++edge) {
+          const double q = r[edge] + gamma * value(next[edge]);
+          const bool better = q > best;
+          best = better ? q : best;
+          best_edge = better ? edge : best_edge;
+        }
+        other = best_edge == chosen ? kNone : best;
       }
       // Early sweeps switch half the states at random: selects again.
       const bool switches = other > current + tol;
@@ -217,9 +241,9 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
       const double updated = switches ? best : late ? old : current;
       const double margin = current - other;
       policy[s] = static_cast<int32_t>(chosen - first);
-      slack[s] = switches ? 0.0f : float_below(margin);
+      slack[s] = switches || !margins ? 0.0f : float_below(margin);
       tied[num_tied] = s;  // listed, without a branch, when its margin is within tol: a tie
-      num_tied += !switches && !(margin > tol);
+      num_tied += margins && !switches && !(margin > tol);
       local += switches;
       std::atomic_ref<double>(v[s]).store(updated, std::memory_order_relaxed);
       node[s].reward = r[chosen];
@@ -304,6 +328,7 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   solution.states_processed = 0;
   solution.incremental_evaluations = 0;
   solution.bitmap_sweeps = 0;
+  solution.sweeps_without_margins = 0;
 
   auto t = Clock::now();
   ws.prepare(mdp);
@@ -342,6 +367,7 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   // successor.
   const int64_t few_grown = n / 16;
   bool few_grew = false;
+  bool margins_known = false;  // the last sweep left every slack (so the next may check)
   int64_t switched = n;
   int iterations = 0;
   while (true) {
@@ -352,20 +378,30 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
     // The first sweep of a solve has no slack or classes of this w to go by. Once few states
     // switch, the sweep checks, and is late: the evaluation after it re-values only what those
     // switches changed (unless that turns out to be too much).
-    const bool check = iterations > 0 && switched < check_below;
+    // A sweep needs margins unless so many states switch in it that the next one will not
+    // check: taken to be the case after a sweep that switched n / 8 states or more (switches
+    // fall three- to fivefold a sweep at most once few remain, and checks need fewer than
+    // n / 64). A warm re-solve's first sweep may switch few, so it has margins.
+    const bool margins = iterations > 0 ? switched < std::max<int64_t>(n / 8, 1) : warm;
+    const bool check = iterations > 0 && switched < check_below && margins_known;
     const bool bitmap = check && few_grew;
     solution.bitmap_sweeps += bitmap;
+    solution.sweeps_without_margins += !margins;
+    margins_known = margins;
     ++iterations;
     t = Clock::now();
     switched = improve(mdp, r, solution.values.data(), tol, solution.policy, ws.evaluation, ws.ties,
                        priority, growth, check ? ws.growth_classes.data() : nullptr,
                        bitmap ? ws.grown_bits.data() : nullptr, ws.slack.data(),
-                       &solution.states_processed);
+                       &solution.states_processed, margins);
     solution.improvement_seconds += since(t);
-    if (switched == 0) break;
+    if (switched == 0) {
+      if (margins) break;
+      continue;  // no ties listed: a sweep with margins decides (the policy is unchanged)
+    }
     const auto te = Clock::now();
     // Growth classes only for a sweep that will check them.
-    const ValueGrowth* grow = switched < check_below ? &growth : nullptr;
+    const ValueGrowth* grow = switched < check_below && margins ? &growth : nullptr;
     int64_t grown = check ? evaluate_switched(mdp.gamma(), solution.values, ws.evaluation,
                                               max_dirty, grow, ws.growth_classes.data())
                           : -1;

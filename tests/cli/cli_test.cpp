@@ -149,6 +149,8 @@ TEST_CASE("bench solve reports speed, the memory bound and peak memory", "[cli]"
   }
   CHECK(j["ratio"].get<double>() ==
         Approx(j["solve_seconds"].get<double>() / j["bound_seconds"].get<double>()));
+  // A cold solve's first sweep, from the myopic policy, needs no margins.
+  CHECK(j["solve_sweeps_without_margins"].get<int>() >= 1);
 }
 
 TEST_CASE("the committed example files are what `styleirl example` makes", "[cli][assets]") {

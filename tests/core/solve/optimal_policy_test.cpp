@@ -291,6 +291,9 @@ TEST_CASE("sweeps skip the states their bounds settle, and the solution stays op
   const double tol = 1e-9 * compute_rewards(mdp, w, r) / (1 - mdp.gamma()) + 1e-12;
   CHECK(bellman_violations(mdp, w, sol, tol) == 0);
   CHECK(sol.states_processed < sol.iterations * n);
+  // Its early sweeps, where most states switch, find best edges only (no margins).
+  CHECK(sol.sweeps_without_margins > 0);
+  CHECK(sol.sweeps_without_margins < sol.iterations);
   for (double& x : w) x *= 1.01;
   w[0] += 0.01;
   REQUIRE(solve_into(mdp, w, {}, ws, sol, true).ok());
