@@ -295,18 +295,50 @@ void mark_grown(const LargeVector<uint8_t>& classes, std::vector<uint64_t>& bits
   });
 }
 
-// Cold start: the myopic policy, argmax_a r(s, a). A far better start than an arbitrary action.
-void greedy_on_reward(const Mdp& mdp, const double* r, Policy& policy) {
+// The rewards, the start policy and the first evaluation's nodes, in one pass over the states
+// (instead of a reward pass, a pass for the start policy and one to gather its rewards): each
+// block's rewards are computed, and while they are in cache, a cold solve gives each state
+// the myopic action, argmax_a r(s, a) (the first of equals: a far better start than an
+// arbitrary action), and every state's node gets its action's reward and successor.
+// *same_graph: every successor was the one its node held (a warm re-solve's policy graph, when
+// the last evaluation was of it). Returns max_e |r(e)|.
+double start_pass(const Mdp& mdp, const RewardRange& rewards, double* r, Policy& policy,
+                  bool myopic, EvaluationWorkspace& eval, bool* same_graph) {
   const uint64_t* offsets = mdp.row_offsets().data();
+  const StateId* next = mdp.next_states().data();
+  EvaluationWorkspace::Node* node = eval.nodes.data();
+  std::mutex mutex;
+  double max_abs = 0.0;
+  bool same = true;
   parallel_for(0, mdp.num_states(), [&](int64_t b, int64_t e) {
-    for (int64_t s = b; s < e; ++s) {
-      uint64_t best = offsets[s];
-      for (uint64_t edge = offsets[s] + 1; edge < offsets[s + 1]; ++edge) {
-        if (r[edge] > r[best]) best = edge;
+    constexpr int64_t kBlock = 256;
+    double local_max = 0.0;
+    bool local_same = true;
+    for (int64_t from = b; from < e; from += kBlock) {
+      const int64_t to = std::min(e, from + kBlock);
+      local_max = std::max(local_max, rewards(static_cast<int64_t>(offsets[from]),
+                                              static_cast<int64_t>(offsets[to]), r));
+      for (int64_t s = from; s < to; ++s) {
+        assert(myopic || (policy[s] >= 0 && policy[s] < mdp.num_actions(static_cast<StateId>(s))));
+        uint64_t chosen = offsets[s] + static_cast<uint64_t>(policy[s]);
+        if (myopic) {
+          chosen = offsets[s];
+          for (uint64_t edge = offsets[s] + 1; edge < offsets[s + 1]; ++edge) {
+            chosen = r[edge] > r[chosen] ? edge : chosen;
+          }
+          policy[s] = static_cast<int32_t>(chosen - offsets[s]);
+        }
+        node[s].reward = r[chosen];
+        local_same &= node[s].succ == next[chosen];
+        node[s].succ = next[chosen];
       }
-      policy[s] = static_cast<int32_t>(best - offsets[s]);
     }
+    const std::lock_guard<std::mutex> lock(mutex);
+    max_abs = std::max(max_abs, local_max);
+    same = same && local_same;
   });
+  *same_graph = same;
+  return max_abs;
 }
 
 }  // namespace
@@ -332,10 +364,11 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
 
   auto t = Clock::now();
   ws.prepare(mdp);
-  const double max_reward = compute_rewards(mdp, w, ws.edge_rewards);
+  bool same_graph = false;
+  const double max_reward = start_pass(mdp, RewardRange(mdp, w), ws.edge_rewards.data(),
+                                       solution.policy, !warm, ws.evaluation, &same_graph);
   const double tol = params.tie_tolerance * max_reward / (1.0 - mdp.gamma());
   const double* r = ws.edge_rewards.data();
-  if (!warm) greedy_on_reward(mdp, r, solution.policy);
   solution.reward_seconds = since(t);
 
   auto evaluate = [&] {
@@ -343,7 +376,11 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
     evaluate_policy(mdp, ws.edge_rewards, solution.policy, solution.values, ws.evaluation);
     solution.evaluation_seconds += since(te);
   };
-  evaluate();
+  {
+    const auto te = Clock::now();
+    evaluate_refilled(mdp.gamma(), solution.values, ws.evaluation, same_graph);
+    solution.evaluation_seconds += since(te);
+  }
   // Gauss-Seidel sweeps that skip every state whose margin provably outlasts its successors'
   // value growth (improve). The check reads a class per successor, which costs nearly what a
   // full sweep's value reads do once the classes (n bytes) outgrow the core's cache, and the

@@ -89,7 +89,12 @@ void evaluate_policy(const Mdp& mdp, std::span<const double> edge_rewards, const
     }
     if (!same) same_graph.store(false, std::memory_order_relaxed);
   });
-  if (same_graph.load(std::memory_order_relaxed)) {
+  evaluate_refilled(gamma, values, ws, same_graph.load(std::memory_order_relaxed));
+}
+
+void evaluate_refilled(double gamma, std::span<double> values, EvaluationWorkspace& ws,
+                       bool same_graph) {
+  if (same_graph && ws.has_order) {
     value_along_order(gamma, values, ws);
   } else {
     (void)evaluate_gathered(gamma, values, ws);

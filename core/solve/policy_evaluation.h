@@ -64,14 +64,21 @@ struct EvaluationWorkspace {
 void evaluate_policy(const Mdp& mdp, std::span<const double> edge_rewards, const Policy& policy,
                      std::span<double> values, EvaluationWorkspace& ws);
 
-// The second half of evaluate_policy, for callers that fill the nodes themselves (the solver's
-// improvement sweep does, while it has each chosen action at hand): ws.nodes[s] must hold the
-// chosen action's reward and successor; in-degrees are counted here.
-// With `growth` set, also writes into classes[s] (n bytes) each state's growth class
-// (value_growth.h): how much its value rose from what `values` held at the start of the
-// improvement sweep, which is what `values` holds now minus the raise the sweep left, as float
-// bits, in each node's indegree field (zero for a state the sweep did not raise; every
-// indegree is zero after an evaluation). Returns how many states grew; 0 without `growth`.
+// The second half of evaluate_policy, for callers that fill the nodes themselves and compare
+// each successor with the one the node held (same_graph: all were equal). Then, if the last
+// evaluation left its order (ws.has_order), the policy graph is the one it ordered, and only
+// the values are recomputed along that order; otherwise evaluate_gathered runs.
+void evaluate_refilled(double gamma, std::span<double> values, EvaluationWorkspace& ws,
+                       bool same_graph);
+
+// evaluate_refilled for any policy graph, for callers that fill the nodes themselves (the
+// solver's improvement sweep does, while it has each chosen action at hand): ws.nodes[s] must hold
+// the chosen action's reward and successor; in-degrees are counted here. With `growth` set, also
+// writes into classes[s] (n bytes) each state's growth class (value_growth.h): how much its value
+// rose from what `values` held at the start of the improvement sweep, which is what `values` holds
+// now minus the raise the sweep left, as float bits, in each node's indegree field (zero for a
+// state the sweep did not raise; every indegree is zero after an evaluation). Returns how many
+// states grew; 0 without `growth`.
 int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWorkspace& ws,
                           const ValueGrowth* growth = nullptr, uint8_t* classes = nullptr);
 

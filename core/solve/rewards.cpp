@@ -74,7 +74,7 @@ double rewards_range(const float* phi, const double* w, int k_runtime, int64_t b
   double max_abs = 0.0;
   for (int64_t e = begin; e < end; ++e) {
     const double sum = dot<K>(phi + e * k, w, k_runtime);
-    out[e] = sum;
+    out[e - begin] = sum;
     max_abs = std::max(max_abs, std::abs(sum));
   }
   return max_abs;
@@ -109,14 +109,14 @@ __attribute__((target("avx2"))) double rewards_range_avx2(const float* phi, cons
     }
     double sum = _mm_cvtsd_f64(_mm_add_sd(acc, _mm_unpackhi_pd(acc, acc)));
     if (2 * pairs < k) sum += w[2 * pairs] * static_cast<double>(p[2 * pairs]);
-    out[e] = sum;
+    out[e - begin] = sum;
     max_abs = std::max(max_abs, std::abs(sum));
   }
   return max_abs;
 }
 #endif
 
-using RangeFn = double (*)(const float*, const double*, int, int64_t, int64_t, double*);
+using RangeFn = RewardRange::Fn;
 
 template <template <int> class Kernel>
 RangeFn pick_k(int k) {
@@ -169,16 +169,22 @@ RangeFn pick(int k, RewardKernel kernel) {
 
 }  // namespace
 
+RewardRange::RewardRange(const Mdp& mdp, std::span<const double> w, RewardKernel kernel)
+    : fn_(pick(mdp.num_features(), kernel)),
+      phi_(mdp.features().data()),
+      w_(w.data()),
+      k_(mdp.num_features()) {
+  assert(static_cast<int>(w.size()) == mdp.num_features());
+}
+
 double compute_rewards(const Mdp& mdp, std::span<const double> w, std::span<double> out,
                        RewardKernel kernel) {
   assert(static_cast<int64_t>(out.size()) == mdp.num_edges());
-  assert(static_cast<int>(w.size()) == mdp.num_features());
-  const RangeFn fn = pick(mdp.num_features(), kernel);
-  const float* phi = mdp.features().data();
+  const RewardRange rewards(mdp, w, kernel);
   std::mutex mutex;
   double max_abs = 0.0;
   parallel_for(0, mdp.num_edges(), [&](int64_t b, int64_t e) {
-    const double m = fn(phi, w.data(), mdp.num_features(), b, e, out.data());
+    const double m = rewards(b, e, out.data());
     std::lock_guard lock(mutex);
     max_abs = std::max(max_abs, m);
   });

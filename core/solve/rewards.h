@@ -21,4 +21,26 @@ enum class RewardKernel { kAuto, kPortable };
 double compute_rewards(const Mdp& mdp, std::span<const double> w, std::span<double> out,
                        RewardKernel kernel = RewardKernel::kAuto);
 
+// The same pass over a range of edges, on the calling thread, for callers that interleave it
+// with their own work (the solver picks each state's start action while its rewards are still
+// in cache): out[e] for e in [begin, end), with the bits compute_rewards gives them; returns the
+// largest |out[e]| there (0 for an empty range). w must be validated, and outlive this object.
+class RewardRange {
+ public:
+  RewardRange(const Mdp& mdp, std::span<const double> w, RewardKernel kernel = RewardKernel::kAuto);
+  double operator()(int64_t begin, int64_t end, double* out) const {
+    return fn_(phi_, w_, k_, begin, end, out + begin);
+  }
+
+  // Writes the reward of edge e to out[e - begin].
+  using Fn = double (*)(const float* phi, const double* w, int k, int64_t begin, int64_t end,
+                        double* out);
+
+ private:
+  Fn fn_;
+  const float* phi_;
+  const double* w_;
+  int k_;
+};
+
 }  // namespace styleirl
