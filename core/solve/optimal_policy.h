@@ -21,8 +21,8 @@
 // the first evaluation, but those values steer the first sweep worse than exact ones: it costs
 // one sweep more than it saves, measured.)
 //
-// Parallel: reward computation and improvement sweeps run on worker_count() threads;
-// evaluation's peeling is a sequential O(N) pass.
+// Parallel: the reward pass and the improvement sweeps run on worker_count() threads, and so do
+// evaluations of 65,536 states or more (policy_evaluation.h).
 
 #include <span>
 #include <vector>
