@@ -385,12 +385,14 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   // value growth (improve). The check reads a class per successor, which costs nearly what a
   // full sweep's value reads do once the classes (n bytes) outgrow the core's cache, and the
   // evaluation before it classifies every growth; it pays once it skips most states, so it
-  // waits until a sweep switches fewer than n / 64 states. (From n / 4, the earlier rule, cold
-  // solves took 15-25 % longer here: 0.5 M and 1 M states, 512 KB of L2 a core.)
+  // waits until a sweep switches fewer than n / 32 states. (From n / 4, an earlier rule, cold
+  // solves took 15-25 % longer here: 0.5 M and 1 M states, 512 KB of L2 a core; from n / 64,
+  // warm re-solves 7-14 % longer, whose first sweep switches about n / 40 after a 1 % change
+  // of w; from n / 16, cold solves 5-11 % longer.)
   const std::vector<int> priority = priority_order(params, mdp.num_features());
-  const int64_t check_below = n / 64;
+  const int64_t check_below = n / 32;
   // Every checked sweep is late (an incremental evaluation after it): it follows a sweep that
-  // switched fewer than n / 64 states, well below the n / 16 at which incremental evaluations
+  // switched fewer than n / 32 states, below the n / 16 at which incremental evaluations
   // stop paying. One gives up when more than n / 16 states need re-valuing (one switch at a
   // hub can reach most).
   const int64_t max_dirty = std::max<int64_t>(n / 16, 1);
@@ -417,8 +419,8 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
     // switches changed (unless that turns out to be too much).
     // A sweep needs margins unless so many states switch in it that the next one will not
     // check: taken to be the case after a sweep that switched n / 8 states or more (switches
-    // fall three- to fivefold a sweep at most once few remain, and checks need fewer than
-    // n / 64). A warm re-solve's first sweep may switch few, so it has margins.
+    // fall two- to fourfold a sweep there, and checks need fewer than n / 32). A warm
+    // re-solve's first sweep may switch few, so it has margins.
     const bool margins = iterations > 0 ? switched < std::max<int64_t>(n / 8, 1) : warm;
     const bool check = iterations > 0 && switched < check_below && margins_known;
     const bool bitmap = check && few_grew;
