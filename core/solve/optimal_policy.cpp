@@ -416,8 +416,10 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   // successor.
   const int64_t few_grown = n / 16;
   bool few_grew = false;
-  bool margins_known = false;        // the last sweep left every slack (so the next may check)
-  double largest_growth = INFINITY;  // in the last evaluation (with classes)
+  // The last evaluation classified growth (it followed a sweep with margins that switched
+  // fewer than check_below states), so the next sweep checks; and its largest growth.
+  bool classified = false;
+  double largest_growth = INFINITY;
   int64_t switched = n;
   int iterations = 0;
   while (true) {
@@ -433,11 +435,10 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
     // fall two- to fourfold a sweep there, and checks need fewer than n / 32). A warm
     // re-solve's first sweep may switch few, so it has margins.
     const bool margins = iterations > 0 ? switched < std::max<int64_t>(n / 8, 1) : warm;
-    const bool check = iterations > 0 && switched < check_below && margins_known;
+    const bool check = classified;
     const bool bitmap = check && few_grew;
     solution.bitmap_sweeps += bitmap;
     solution.sweeps_without_margins += !margins;
-    margins_known = margins;
     ++iterations;
     t = Clock::now();
     switched = improve(mdp, r, solution.values.data(), tol, solution.policy, ws.evaluation, ws.ties,
@@ -447,11 +448,15 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
     solution.improvement_seconds += since(t);
     if (switched == 0) {
       if (margins) break;
-      continue;  // no ties listed: a sweep with margins decides (the policy is unchanged)
+      // No ties listed: a sweep with margins decides (the policy is unchanged; no sweep
+      // without margins follows a classifying evaluation, so nothing is classified).
+      assert(!classified);
+      continue;
     }
     const auto te = Clock::now();
     // Growth classes only for a sweep that will check them.
-    const ValueGrowth* grow = switched < check_below && margins ? &growth : nullptr;
+    classified = switched < check_below && margins;
+    const ValueGrowth* grow = classified ? &growth : nullptr;
     int64_t grown = check ? evaluate_switched(mdp.gamma(), solution.values, ws.evaluation,
                                               max_dirty, grow, ws.growth_classes.data())
                           : -1;

@@ -77,7 +77,7 @@ void evaluate_policy(const Mdp& mdp, std::span<const double> edge_rewards, const
   // Gather the policy's successor and reward per state (parallel), noting whether every
   // successor is the one the nodes held: then the policy graph is the one the last evaluation
   // ordered (as in a warm re-solve's first evaluation: the same policy, new rewards).
-  std::atomic<bool> same_graph{ws.has_order};
+  std::atomic<bool> same_graph{true};
   parallel_for(0, n, [&](int64_t b, int64_t e) {
     bool same = true;
     for (int64_t s = b; s < e; ++s) {
