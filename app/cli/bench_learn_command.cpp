@@ -102,8 +102,9 @@ Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out) 
   Result<Mdp> mdp = make_random_mdp(spec);
   if (!mdp) return Error{mdp.error()};
   const double build_seconds = seconds_since(t);
-  // The hidden style: the optimal policy of a unit w* with uniform [-1, 1] components.
-  std::optional<Solution> style;
+  // The hidden style: the optimal policy of a unit w* with uniform [-1, 1] components (only
+  // the policy is kept).
+  std::optional<Policy> style;
   if (kind == "styled") {
     SplitMix64 rng(spec.seed * 31 + 5);
     std::vector<double> w_star(static_cast<size_t>(spec.features));
@@ -115,9 +116,9 @@ Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out) 
     for (double& x : w_star) x /= std::sqrt(norm);
     Result<Solution> solved = solve(*mdp, w_star);
     if (!solved) return Error{solved.error()};
-    style = std::move(*solved);
+    style = std::move(solved->policy);
   }
-  const Policy* style_policy = style ? &style->policy : nullptr;
+  const Policy* style_policy = style ? &*style : nullptr;
   const StateId start = mdp->start_states().front();
   const Example expert{&*mdp, random_walk(*mdp, start, *length, spec.seed * 7919 + 1, style_policy),
                        style ? "styled walk" : "random walk"};
