@@ -353,6 +353,10 @@ double start_pass(const Mdp& mdp, const RewardRange& rewards, double* r, Policy&
 
 }  // namespace
 
+// Rounds of tie-breaking picks applied as switches before the solver accepts the picks of the
+// last sweep as they are (a safeguard: near-tie chains settle in a few rounds).
+constexpr int kMaxTieRounds = 16;
+
 Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& params,
                   SolveWorkspace& ws, Solution& solution, bool warm) {
   using Clock = std::chrono::steady_clock;
@@ -371,6 +375,7 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   solution.incremental_evaluations = 0;
   solution.bitmap_sweeps = 0;
   solution.sweeps_without_margins = 0;
+  solution.tie_rounds = 0;
 
   auto t = Clock::now();
   ws.prepare(mdp);
@@ -447,11 +452,28 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
                        &solution.states_processed, margins);
     solution.improvement_seconds += since(t);
     if (switched == 0) {
-      if (margins) break;
-      // No ties listed: a sweep with margins decides (the policy is unchanged; no sweep
-      // without margins follows a classifying evaluation, so nothing is classified).
-      assert(!classified);
-      continue;
+      if (!margins) {
+        // No ties listed: a sweep with margins decides (the policy is unchanged; no sweep
+        // without margins follows a classifying evaluation, so nothing is classified).
+        assert(!classified);
+        continue;
+      }
+      if (ws.ties.empty() || solution.tie_rounds == kMaxTieRounds) break;
+      // V is optimal up to tol. The tie-breaking picks may take actions up to tol below the
+      // best, which moves values by up to tol / (1 - gamma) and can turn a near-tie elsewhere
+      // into a switch, or change what the rule picks there: they are applied like switches,
+      // and iteration goes on until a sweep agrees with them.
+      ++solution.tie_rounds;
+      for (const TiePick& tie : ws.ties) {
+        const uint64_t edge = mdp.first_edge(tie.state) + static_cast<uint64_t>(tie.action);
+        solution.policy[tie.state] = tie.action;
+        ws.evaluation.nodes[tie.state].reward = r[edge];
+        ws.evaluation.nodes[tie.state].succ = mdp.next(edge);
+        ws.slack[tie.state] = 0.0f;
+        if (check) ws.evaluation.marks[tie.state] = 1;
+      }
+      switched = static_cast<int64_t>(ws.ties.size());
+      ws.ties.clear();
     }
     const auto te = Clock::now();
     // Growth classes only for a sweep that will check them.
@@ -475,7 +497,8 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
     if (few_grew) mark_grown(ws.growth_classes, ws.grown_bits);
     solution.evaluation_seconds += since(te);
   }
-  // V is optimal: the last sweep's tie-breaking picks complete the policy.
+  // V is optimal: the last sweep's tie-breaking picks (none, unless kMaxTieRounds were
+  // reached) complete the policy.
   t = Clock::now();
   const int64_t retied = static_cast<int64_t>(ws.ties.size());
   for (const TiePick& tie : ws.ties) solution.policy[tie.state] = tie.action;

@@ -55,6 +55,7 @@ struct Solution {
   int incremental_evaluations = 0;   // evaluations that re-valued only what switches changed
   int bitmap_sweeps = 0;             // sweeps that first read one bit per successor: grew or not
   int sweeps_without_margins = 0;    // early sweeps that found best edges only (no slack, ties)
+  int tie_rounds = 0;                // times tie-breaking picks were applied and re-checked
   double seconds = 0.0;              // whole solve, of which:
   double reward_seconds = 0.0;       //   computing w . Phi per edge
   double evaluation_seconds = 0.0;   //   exact policy evaluations

@@ -308,6 +308,69 @@ TEST_CASE("sweeps skip the states their bounds settle, and the solution stays op
   CHECK(cold->policy == sol.policy);
 }
 
+namespace {
+// States whose actions differ by rewards of 1e-7 steps: feature 0 is 1 on every action, feature
+// 1 a random multiple of 1e-7 up to 2e-6; successors are random, gamma 0.9. Q-values differ by
+// about the tie tolerance (1e-8 here), and far less than floats resolve at values near 10
+// (1e-6 apart).
+Mdp near_tie_mdp(int64_t n, int actions, uint64_t seed) {
+  SplitMix64 rng(seed);
+  MdpBuilder b(2);
+  for (int64_t s = 0; s < n; ++s) {
+    b.add_state();
+    for (int a = 0; a < actions; ++a) {
+      std::span<float> phi = b.add_action(static_cast<StateId>(rng.below(n)));
+      phi[0] = 1.0f;
+      phi[1] = 1e-7f * static_cast<float>(rng.below(21));
+    }
+  }
+  b.add_start_state(0);
+  Result<Mdp> mdp = b.build();
+  if (!mdp.ok()) std::abort();  // valid by construction
+  return std::move(*mdp);
+}
+}  // namespace
+
+TEST_CASE("near-ties at the tie tolerance, and below float precision, end in the rule's policy",
+          "[solve]") {
+  // Tie-breaking picks move values by up to tol / (1 - gamma), which here turns other near-ties
+  // into switches: the solver re-checks its picks until a sweep agrees (tie_rounds).
+  const std::vector<double> w{1.0, 1.0};
+  SECTION("every policy enumerated on small MDPs") {
+    for (uint64_t seed = 1; seed <= 12; ++seed) {
+      const Mdp mdp = near_tie_mdp(6, 3, seed);
+      Eigen::VectorXd best = Eigen::VectorXd::Constant(6, -1e300);
+      for_each_policy(
+          mdp, [&](const Policy& p) { best = best.cwiseMax(dense_policy_values(mdp, p, w)); });
+      Result<Solution> sol = solve(mdp, w);
+      REQUIRE(sol.ok());
+      std::vector<double> r(mdp.num_edges());
+      const double tol = 1e-9 * compute_rewards(mdp, w, r) / (1 - mdp.gamma());
+      CHECK(bellman_violations(mdp, w, *sol, tol) == 0);
+      // Within the tie rule's reach of the optimum (a float's error would be 1e-6).
+      const Eigen::VectorXd own = dense_policy_values(mdp, sol->policy, w);
+      for (int s = 0; s < 6; ++s) {
+        INFO("seed " << seed << " state " << s);
+        CHECK(own(s) >= best(s) - tol / (1 - mdp.gamma()));
+      }
+    }
+  }
+  SECTION("Bellman optimality on a large MDP, cold and warm") {
+    const Mdp mdp = near_tie_mdp(70000, 6, 3);
+    SolveWorkspace ws;
+    Solution sol;
+    REQUIRE(solve_into(mdp, w, {}, ws, sol, false).ok());
+    std::vector<double> r(mdp.num_edges());
+    const double tol = 1e-9 * compute_rewards(mdp, w, r) / (1 - mdp.gamma());
+    CHECK(bellman_violations(mdp, w, sol, tol) == 0);
+    CHECK(sol.tie_rounds > 0);  // the picks move values enough to matter (tie_rounds)
+    const std::vector<double> w2{1.0, 1.02};
+    REQUIRE(solve_into(mdp, w2, {}, ws, sol, true).ok());
+    CHECK(bellman_violations(mdp, w2, sol, tol) == 0);
+    CHECK(sol.policy == solve(mdp, w2)->policy);
+  }
+}
+
 TEST_CASE("growth classes bound every growth, at most 25 % above it", "[solve]") {
   const ValueGrowth growth(1e-12, 1e-14);
   CHECK(growth.classify(3.0, 3.0) == ValueGrowth::kNone);
