@@ -98,7 +98,7 @@ Status run_bench_solve(const std::vector<std::string>& args, std::ostream& out) 
   struct {
     double seconds, reward, evaluation, improvement;
     int iterations, incremental, without_margins;
-    int64_t processed;
+    int64_t processed, rechecked;
   } const cold{solution.seconds,
                solution.reward_seconds,
                solution.evaluation_seconds,
@@ -106,7 +106,8 @@ Status run_bench_solve(const std::vector<std::string>& args, std::ostream& out) 
                solution.iterations,
                solution.incremental_evaluations,
                solution.sweeps_without_margins,
-               solution.states_processed};
+               solution.states_processed,
+               solution.states_rechecked};
   // States whose Q-values the sweeps read, in full sweeps (the rest were settled by bounds).
   auto full_sweeps = [&](int64_t processed) {
     return static_cast<double>(processed) / static_cast<double>(mdp->num_states());
@@ -137,6 +138,7 @@ Status run_bench_solve(const std::vector<std::string>& args, std::ostream& out) 
       << ", \"solve_full_sweeps\": " << json_number(full_sweeps(cold.processed))
       << ", \"solve_incremental_evaluations\": " << cold.incremental
       << ", \"solve_sweeps_without_margins\": " << cold.without_margins
+      << ", \"solve_rechecked_states\": " << cold.rechecked
       << ", \"solve_reward_seconds\": " << json_number(cold.reward)
       << ", \"solve_evaluation_seconds\": " << json_number(cold.evaluation)
       << ", \"solve_improvement_seconds\": " << json_number(cold.improvement)
@@ -144,6 +146,7 @@ Status run_bench_solve(const std::vector<std::string>& args, std::ostream& out) 
       << ", \"resolve_iterations\": " << solution.iterations
       << ", \"resolve_full_sweeps\": " << json_number(full_sweeps(solution.states_processed))
       << ", \"resolve_incremental_evaluations\": " << solution.incremental_evaluations
+      << ", \"resolve_rechecked_states\": " << solution.states_rechecked
       << ", \"bandwidth_gb_per_s\": " << json_number(bandwidth / 1e9)
       << ", \"bound_seconds\": " << json_number(bound_seconds)
       << ", \"ratio\": " << json_number(cold.seconds / bound_seconds)

@@ -42,6 +42,10 @@ Status SolveParams::validate(const Mdp& mdp) const {
 
 namespace {
 
+// Rounds of tie-breaking picks applied as switches before the solver accepts the picks of the
+// last sweep as they are (a safeguard: near-tie chains settle in a few rounds).
+constexpr int kMaxTieRounds = 16;
+
 // Full priority order: the listed features, then the rest in index order.
 std::vector<int> priority_order(const SolveParams& params, int k) {
   std::vector<int> order = params.feature_priority;
@@ -92,11 +96,51 @@ inline float select(bool c, float a, float b) {
   const uint32_t x = std::bit_cast<uint32_t>(a), y = std::bit_cast<uint32_t>(b);
   return std::bit_cast<float>(y ^ ((x ^ y) & mask));
 }
+// The bits of float_below(x).
+inline uint32_t float_bits_below(double x) { return std::bit_cast<uint32_t>(float_below(x)); }
 // The bits of the smallest float >= x, for finite x >= 0 (a float's successor is its bits + 1).
 inline uint32_t float_bits_above(double x) {
   const float f = static_cast<float>(x);
   return std::bit_cast<uint32_t>(f) + (static_cast<double>(f) < x);
 }
+
+// What a sweep reads of one state's Q-values.
+struct Scan {
+  double current;      // Q of the chosen action
+  double best;         // the largest Q
+  double other;        // the largest Q of the other actions (without margins: -inf unless the
+                       // best edge is another)
+  uint64_t best_edge;  // the first edge with the largest Q
+};
+
+// What every sweep of one solve reads and writes.
+struct SolveState {
+  const Mdp& mdp;
+  const double* rewards;             // per edge
+  double tol;                        // tie tolerance (absolute)
+  const std::vector<int>& priority;  // full tie-breaking order of the features
+  const ValueGrowth& growth;
+  double shadow_error;  // a bound on how far a Q from the float copy lies below the exact one
+  double* values;
+  Policy& policy;
+  float* slack;
+  EvaluationWorkspace& eval;
+  std::vector<TiePick>& ties;
+};
+// How one sweep goes: with margins or not; checking bounds (classes, and the grown bitmap) or
+// not; reading the values' float copy (shadow) or the values only.
+struct SweepPlan {
+  bool margins = true;
+  const uint8_t* classes = nullptr;
+  const uint64_t* grown_bits = nullptr;
+  double largest_growth = INFINITY;
+  uint32_t* shadow = nullptr;
+};
+struct SweepCounts {
+  int64_t switched = 0;   // states that took another action
+  int64_t processed = 0;  // states whose Q-values were read
+  int64_t rechecked = 0;  // of those, read again as doubles (float copy too coarse)
+};
 
 // One improvement sweep, Gauss-Seidel style: each state's value is updated in place to its
 // (possibly new) action's Q under the current values, so improvements found early in the sweep
@@ -144,21 +188,43 @@ inline uint32_t float_bits_above(double x) {
 // iteration. (The current Q is read before that loop: if another worker raises the value
 // in between, a switch may gain less than tol over the raised Q; it is still a step that
 // keeps the invariant, and only sweeps with margins can end iteration.)
-// Returns the number of switched states; adds the number of processed states to *processed.
-int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& policy,
-                EvaluationWorkspace& eval, std::vector<TiePick>& ties,
-                const std::vector<int>& priority, const ValueGrowth& growth, const uint8_t* classes,
-                const uint64_t* grown_bits, double largest_growth, float* slack, int64_t* processed,
-                bool margins) {
-  assert(classes == nullptr || eval.has_order);
+//
+// Float values (with shadow). The Q-values are first computed from a float copy of the values,
+// rounded down: half the bytes of doubles, so more of the values the sweep gathers at random
+// stay in cache (a sweep took half the time on a busy host, a tenth less on a quiet one). Each
+// such Q is a lower bound on the exact one, at most shadow_error below it. So a switch by more
+// than tol + shadow_error is one by more than tol, a margin of more than tol + shadow_error
+// (less shadow_error, it is the slack) is one of more than tol, and the invariant holds with
+// those lower bounds (a kept value never falls: the larger of the old value and the Q). The
+// rest, near-ties (about 1 processed state in 70,000 on the benchmark MDP; nearly all where
+// rewards differ by less than floats resolve), is left unchanged, listed, and processed again
+// from the doubles after its block. A sweep without margins only switches what the floats
+// decide. Every write of a value also writes its copy, so later states see the raise.
+// Returns the sweep's counts.
+SweepCounts improve(const SolveState& solve, const SweepPlan& plan) {
+  const Mdp& mdp = solve.mdp;
+  const double* r = solve.rewards;
+  double* v = solve.values;
+  const double tol = solve.tol;
+  Policy& policy = solve.policy;
+  const std::vector<int>& priority = solve.priority;
+  const ValueGrowth& growth = solve.growth;
+  float* slack = solve.slack;
+  std::vector<TiePick>& ties = solve.ties;
+  const bool margins = plan.margins;
+  const uint8_t* classes = plan.classes;
+  const uint64_t* grown_bits = plan.grown_bits;
+  const double largest_growth = plan.largest_growth;
+  uint32_t* shadow = plan.shadow;
+  assert(classes == nullptr || solve.eval.has_order);
   assert(margins || classes == nullptr);
   const bool late = classes != nullptr;
   const double gamma = mdp.gamma();
   const uint64_t* offsets = mdp.row_offsets().data();
   const StateId* next = mdp.next_states().data();
-  EvaluationWorkspace::Node* node = eval.nodes.data();
-  uint8_t* mark = eval.marks.data();
-  std::atomic<int64_t> changed{0}, looked_at{0};
+  EvaluationWorkspace::Node* node = solve.eval.nodes.data();
+  uint8_t* mark = solve.eval.marks.data();
+  std::atomic<int64_t> changed{0}, looked_at{0}, rechecked{0};
   ties.clear();
   std::mutex ties_mutex;
   parallel_for(0, mdp.num_states(), [&](int64_t b, int64_t e) {
@@ -197,8 +263,8 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
     // pointers in memory, and the sweep 20 % slower. The pick sees the values of at most a
     // block later; only the last sweep's picks count, and in it values change by rounding only.
     constexpr int64_t kBlock = 256;
-    StateId tied[kBlock];
-    int64_t num_tied = 0;
+    StateId tied[kBlock], deferred[kBlock];
+    int64_t num_tied = 0, num_deferred = 0;
     auto pick_ties = [&] {
       for (int64_t i = 0; i < num_tied; ++i) {
         const StateId s = tied[i];
@@ -213,12 +279,12 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
       }
       num_tied = 0;
     };
-    // Captures by value what the loop over edges reads: through references, the relaxed
-    // atomic reads of values made the compiler reload them on every edge.
-    auto process = [&, r, next, offsets, gamma, tol, value, margins](StateId s) {
-      const uint64_t first = offsets[s], last = offsets[s + 1];
-      uint64_t chosen = first + static_cast<uint64_t>(policy[s]);
-      const double old = v[s];
+    // The Q-values of one state, with `read` giving a successor's value. Captures by value
+    // what the loop over edges reads: through references, the relaxed atomic reads of values
+    // made the compiler reload them on every edge.
+    auto scan = [r, next, gamma, margins](auto read, uint64_t first, uint64_t last,
+                                          uint64_t chosen) {
+      // Locals, not a Scan's fields: with fields the compiler kept them in memory and branched.
       constexpr double kNone = -std::numeric_limits<double>::infinity();
       double current = 0.0, best = kNone, other = kNone;
       uint64_t best_edge = first;
@@ -226,7 +292,7 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
         // One pass of selects, not branches (the outcome is unpredictable): the best edge,
         // the current action's Q, and the best Q of the other actions (for the margin).
         for (uint64_t edge = first; edge < last; ++edge) {
-          const double q = r[edge] + gamma * value(next[edge]);
+          const double q = r[edge] + gamma * read(next[edge]);
           const bool is_chosen = edge == chosen;
           current = is_chosen ? q : current;
           other = std::max(other, is_chosen ? kNone : q);
@@ -236,36 +302,92 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
         }
       } else {
         // The best edge only; the best other Q is known when the best edge is not the chosen.
-        current = r[chosen] + gamma * value(next[chosen]);
+        current = r[chosen] + gamma * read(next[chosen]);
         for (uint64_t edge = first; edge < last; ++edge) {
-          const double q = r[edge] + gamma * value(next[edge]);
+          const double q = r[edge] + gamma * read(next[edge]);
           const bool better = q > best;
           best = better ? q : best;
           best_edge = better ? edge : best_edge;
         }
         other = best_edge == chosen ? kNone : best;
       }
-      // Early sweeps switch half the states at random: selects again.
-      const bool switches = other > current + tol;
-      chosen = switches ? best_edge : chosen;
-      const double updated = switches ? best : late ? old : current;
-      const double margin = current - other;
+      return Scan{current, best, other, best_edge};
+    };
+    // Writes s's outcome: its action, value (and float copy), slack, node and mark.
+    auto settle = [&, r, next](StateId s, uint64_t first, uint64_t chosen, double old,
+                               double updated, bool switches, float new_slack) {
       policy[s] = static_cast<int32_t>(chosen - first);
-      slack[s] = switches || !margins ? 0.0f : float_below(margin);
-      tied[num_tied] = s;  // listed, without a branch, when its margin is within tol: a tie
-      num_tied += margins && !switches && !(margin > tol);
+      slack[s] = new_slack;
       local += switches;
       std::atomic_ref<double>(v[s]).store(updated, std::memory_order_relaxed);
+      if (shadow != nullptr) {
+        std::atomic_ref<uint32_t>(shadow[s]).store(float_bits_below(updated),
+                                                   std::memory_order_relaxed);
+      }
       node[s].reward = r[chosen];
       node[s].succ = next[chosen];
       node[s].indegree = float_bits_above(std::max(updated - old, 0.0));
       if (late) mark[s] = switches;
     };
+    auto process_exact = [&, offsets, tol, value, margins](StateId s) {
+      const uint64_t first = offsets[s], last = offsets[s + 1];
+      uint64_t chosen = first + static_cast<uint64_t>(policy[s]);
+      const double old = v[s];
+      const Scan q = scan(value, first, last, chosen);
+      // Early sweeps switch half the states at random: selects again.
+      const bool switches = q.other > q.current + tol;
+      chosen = switches ? q.best_edge : chosen;
+      const double margin = q.current - q.other;
+      tied[num_tied] = s;  // listed, without a branch, when its margin is within tol: a tie
+      num_tied += margins && !switches && !(margin > tol);
+      settle(s, first, chosen, old,
+             switches ? q.best
+             : late   ? old
+                      : q.current,
+             switches, switches || !margins ? 0.0f : float_below(margin));
+    };
+    auto shadow_value = [shadow](StateId s) {
+      return static_cast<double>(std::bit_cast<float>(
+          std::atomic_ref<uint32_t>(shadow[s]).load(std::memory_order_relaxed)));
+    };
+    auto process_from_floats = [&, offsets, tol, shadow_value, margins,
+                                error = solve.shadow_error](StateId s) {
+      const uint64_t first = offsets[s], last = offsets[s + 1];
+      uint64_t chosen = first + static_cast<uint64_t>(policy[s]);
+      const double old = v[s];
+      const Scan q = scan(shadow_value, first, last, chosen);
+      // Each Q here is at most error below the exact one (see above).
+      const bool switches = q.other > q.current + error + tol;
+      const double margin = q.current - q.other - error;
+      const bool ambiguous = margins && !switches && !(margin > tol);
+      deferred[num_deferred] = s;
+      num_deferred += ambiguous;
+      chosen = switches ? q.best_edge : chosen;
+      // No value falls: a lower-bound Q may lie below the old value. An ambiguous state
+      // keeps its value for the exact pass.
+      const double kept = late || ambiguous ? old : std::max(old, q.current);
+      settle(s, first, chosen, old, switches ? q.best : kept, switches,
+             switches || !margins || ambiguous ? 0.0f : float_below(margin));
+    };
+    auto process = [&](StateId s) {
+      if (shadow == nullptr) {
+        process_exact(s);
+      } else {
+        process_from_floats(s);
+      }
+    };
+    int64_t local_rechecked = 0;
+    auto finish_block = [&] {
+      for (int64_t i = 0; i < num_deferred; ++i) process_exact(deferred[i]);
+      local_rechecked += num_deferred;
+      num_deferred = 0;
+      pick_ties();
+    };
     if (classes == nullptr) {
       for (int64_t from = b; from < e; from += kBlock) {
         const int64_t to = std::min(e, from + kBlock);
         for (int64_t s = from; s < to; ++s) process(static_cast<StateId>(s));
-        pick_ties();
+        finish_block();
       }
       count = e - b;
     } else {
@@ -276,7 +398,7 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
           process(static_cast<StateId>(s));
           ++count;
         }
-        pick_ties();
+        finish_block();
       }
     }
     changed += local;
@@ -285,9 +407,28 @@ int64_t improve(const Mdp& mdp, const double* r, double* v, double tol, Policy& 
       ties.insert(ties.end(), local_ties.begin(), local_ties.end());
     }
     looked_at += count;
+    rechecked += local_rechecked;
   });
-  *processed += looked_at.load();
-  return changed.load();
+  return SweepCounts{changed.load(), looked_at.load(), rechecked.load()};
+}
+
+// The float copy of the values the sweeps read: float_below(values[s]) as bits, in scratch
+// (grown to one entry per state if smaller), for every state or, with `only`, for those listed
+// there. Returns its start.
+uint32_t* fill_shadow(std::span<const double> values, LargeVector<StateId>& scratch,
+                      const std::vector<StateId>* only) {
+  static_assert(sizeof(StateId) == sizeof(uint32_t));
+  const auto n = static_cast<int64_t>(values.size());
+  if (static_cast<int64_t>(scratch.size()) < n) scratch.resize(n);
+  uint32_t* shadow = scratch.data();
+  if (only != nullptr) {
+    for (const StateId s : *only) shadow[s] = float_bits_below(values[s]);
+  } else {
+    parallel_for(0, n, [&](int64_t b, int64_t e) {
+      for (int64_t s = b; s < e; ++s) shadow[s] = float_bits_below(values[s]);
+    });
+  }
+  return shadow;
 }
 
 // bits[s / 64] bit s % 64 = (classes[s] != kNone), for every state.
@@ -353,10 +494,6 @@ double start_pass(const Mdp& mdp, const RewardRange& rewards, double* r, Policy&
 
 }  // namespace
 
-// Rounds of tie-breaking picks applied as switches before the solver accepts the picks of the
-// last sweep as they are (a safeguard: near-tie chains settle in a few rounds).
-constexpr int kMaxTieRounds = 16;
-
 Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& params,
                   SolveWorkspace& ws, Solution& solution, bool warm) {
   using Clock = std::chrono::steady_clock;
@@ -372,6 +509,7 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   solution.values.resize(n);
   solution.evaluation_seconds = solution.improvement_seconds = 0.0;
   solution.states_processed = 0;
+  solution.states_rechecked = 0;
   solution.incremental_evaluations = 0;
   solution.bitmap_sweeps = 0;
   solution.sweeps_without_margins = 0;
@@ -420,10 +558,31 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   // which stays in the fastest caches) and looks at the classes only of states with a grown
   // successor.
   const int64_t few_grown = n / 16;
+  // Sweeps read a float copy of the values first (improve), kept in the evaluation's scratch,
+  // which is free between evaluations (no memory added). A value rounded down to a float is
+  // less than 2^-23 |V| (or 2^-149) below it, and |V| <= value_bound: gamma times that,
+  // doubled for the rounding of the sums, bounds the error of a Q. From 1e30 on (floats end
+  // near 3.4e38) the sweeps read the doubles only.
+  const bool use_shadow = value_bound < 1e30;
+  const double shadow_error = mdp.gamma() * (0x1p-22 * value_bound + 0x1p-148);
+  // The copy is stale, or stale at the states an incremental evaluation re-valued (listed).
+  bool shadow_stale = true;
+  const std::vector<StateId>* revalued = nullptr;
   bool few_grew = false;
   // The last evaluation classified growth (it followed a sweep with margins that switched
   // fewer than check_below states), so the next sweep checks; and its largest growth.
   bool classified = false;
+  const SolveState state{mdp,
+                         r,
+                         tol,
+                         priority,
+                         growth,
+                         shadow_error,
+                         solution.values.data(),
+                         solution.policy,
+                         ws.slack.data(),
+                         ws.evaluation,
+                         ws.ties};
   double largest_growth = INFINITY;
   int64_t switched = n;
   int iterations = 0;
@@ -446,10 +605,23 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
     solution.sweeps_without_margins += !margins;
     ++iterations;
     t = Clock::now();
-    switched = improve(mdp, r, solution.values.data(), tol, solution.policy, ws.evaluation, ws.ties,
-                       priority, growth, check ? ws.growth_classes.data() : nullptr,
-                       bitmap ? ws.grown_bits.data() : nullptr, largest_growth, ws.slack.data(),
-                       &solution.states_processed, margins);
+    // The copy is refilled where values changed since the last sweep: everywhere after a full
+    // evaluation (which may use the scratch), at the re-valued states after an incremental one.
+    uint32_t* shadow = nullptr;
+    if (use_shadow) {
+      shadow = shadow_stale || revalued != nullptr
+                   ? fill_shadow(solution.values, ws.evaluation.scratch,
+                                 shadow_stale ? nullptr : revalued)
+                   : ws.evaluation.scratch.data();
+      shadow_stale = false;  // the sweep keeps the copy current
+      revalued = nullptr;
+    }
+    const SweepCounts counts =
+        improve(state, SweepPlan{margins, check ? ws.growth_classes.data() : nullptr,
+                                 bitmap ? ws.grown_bits.data() : nullptr, largest_growth, shadow});
+    switched = counts.switched;
+    solution.states_processed += counts.processed;
+    solution.states_rechecked += counts.rechecked;
     solution.improvement_seconds += since(t);
     if (switched == 0) {
       if (!margins) {
@@ -484,7 +656,9 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
                           : -1;
     if (grown >= 0) {
       ++solution.incremental_evaluations;
+      revalued = &ws.evaluation.dirty;
     } else {
+      shadow_stale = true;
       grown = evaluate_gathered(mdp.gamma(), solution.values, ws.evaluation, grow,
                                 ws.growth_classes.data());
     }

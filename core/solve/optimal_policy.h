@@ -52,6 +52,7 @@ struct Solution {
   LargeVector<double> values;        // V(s) of that policy (exact)
   int iterations = 0;                // improvement sweeps
   int64_t states_processed = 0;      // over all sweeps: states whose Q-values were read
+  int64_t states_rechecked = 0;      //   of which read again as doubles (a near-tie in floats)
   int incremental_evaluations = 0;   // evaluations that re-valued only what switches changed
   int bitmap_sweeps = 0;             // sweeps that first read one bit per successor: grew or not
   int sweeps_without_margins = 0;    // early sweeps that found best edges only (no slack, ties)

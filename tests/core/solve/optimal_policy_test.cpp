@@ -335,6 +335,8 @@ TEST_CASE("near-ties at the tie tolerance, and below float precision, end in the
           "[solve]") {
   // Tie-breaking picks move values by up to tol / (1 - gamma), which here turns other near-ties
   // into switches: the solver re-checks its picks until a sweep agrees (tie_rounds).
+  // Sweeps read the values as floats first (optimal_policy.cpp); where that cannot decide,
+  // they read the doubles, as they must nearly everywhere here.
   const std::vector<double> w{1.0, 1.0};
   SECTION("every policy enumerated on small MDPs") {
     for (uint64_t seed = 1; seed <= 12; ++seed) {
@@ -363,11 +365,36 @@ TEST_CASE("near-ties at the tie tolerance, and below float precision, end in the
     std::vector<double> r(mdp.num_edges());
     const double tol = 1e-9 * compute_rewards(mdp, w, r) / (1 - mdp.gamma());
     CHECK(bellman_violations(mdp, w, sol, tol) == 0);
+    CHECK(sol.states_rechecked > mdp.num_states() / 2);  // the exact reads really happen
     CHECK(sol.tie_rounds > 0);  // the picks move values enough to matter (tie_rounds)
     const std::vector<double> w2{1.0, 1.02};
     REQUIRE(solve_into(mdp, w2, {}, ws, sol, true).ok());
     CHECK(bellman_violations(mdp, w2, sol, tol) == 0);
     CHECK(sol.policy == solve(mdp, w2)->policy);
+  }
+}
+
+TEST_CASE("values too large for floats are solved on doubles, with the same answer", "[solve]") {
+  // Scaling w by 2^103 scales every reward, value and tolerance exactly (a power of two), so
+  // the answer must be the same policy with values scaled to the bit; at that scale the
+  // sweeps cannot use their float copy of the values and read doubles only.
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    const Mdp mdp = random_test_mdp(seed % 2 ? 3000 : 70000, 6, 3, seed);
+    const std::vector<double> w = random_weights(seed, 3);
+    std::vector<double> scaled = w;
+    for (double& x : scaled) x *= 0x1p103;
+    Result<Solution> small = solve(mdp, w), large = solve(mdp, scaled);
+    REQUIRE(small.ok());
+    REQUIRE(large.ok());
+    INFO("seed " << seed);
+    CHECK(large->policy == small->policy);
+    int64_t differ = 0;
+    for (int64_t s = 0; s < mdp.num_states(); ++s) {
+      differ += large->values[s] != small->values[s] * 0x1p103;
+    }
+    CHECK(differ == 0);
+    CHECK(large->states_rechecked == 0);
+    CHECK(small->states_rechecked < mdp.num_states());
   }
 }
 
