@@ -191,12 +191,13 @@ struct SweepCounts {
 //
 // Float values (with shadow). The Q-values are first computed from a float copy of the values,
 // rounded down: half the bytes of doubles, so more of the values the sweep gathers at random
-// stay in cache (a sweep took half the time on a busy host, a tenth less on a quiet one). Each
+// stay in cache when other tenants crowd the shared L3 (sweeps 25-45 % faster there; on a
+// quiet host no faster, where the gathers are bound by the misses a core keeps in flight). Each
 // such Q is a lower bound on the exact one, at most shadow_error below it. So a switch by more
 // than tol + shadow_error is one by more than tol, a margin of more than tol + shadow_error
 // (less shadow_error, it is the slack) is one of more than tol, and the invariant holds with
 // those lower bounds (a kept value never falls: the larger of the old value and the Q). The
-// rest, near-ties (about 1 processed state in 70,000 on the benchmark MDP; nearly all where
+// rest, near-ties (about 1 processed state in 70,000 on the benchmark MDP; over half where
 // rewards differ by less than floats resolve), is left unchanged, listed, and processed again
 // from the doubles after its block. A sweep without margins only switches what the floats
 // decide. Every write of a value also writes its copy, so later states see the raise.
