@@ -13,6 +13,13 @@ namespace styleirl::evaluation_steps {
 
 using Node = EvaluationWorkspace::Node;
 
+// Loops that walk an order and read each listed state's node prefetch the node kAhead states
+// on: the order is known ahead, while the loop waits on each node and then on what it points
+// to. On random policy graphs of 1 M states, valuing along an order took 5.3 instead of 7.2 ms,
+// a team evaluation 15 instead of 19 ms, an incremental one's backward pass 4.3-4.8 instead of
+// 5.1-6.1 ms (alternating in one process; 32 to 160 states ahead made no difference).
+constexpr int64_t kAhead = 64;
+
 // Sets values and, with growth, classes (counting the states that grew).
 struct ValueSetter {
   std::span<double> values;

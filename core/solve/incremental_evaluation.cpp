@@ -42,6 +42,7 @@ int64_t evaluate_switched(double gamma, std::span<double> values, EvaluationWork
   }
   for (int64_t i = peeled - 1; i >= 0; --i) {
     const StateId u = order[i];
+    if (i >= kAhead) __builtin_prefetch(&node[order[i - kAhead]]);
     const uint8_t m = mark[u] | mark[node[u].succ];
     mark[u] = m;
     if (m) {

@@ -49,6 +49,7 @@ void value_along_order(double gamma, std::span<double> values, EvaluationWorkspa
     at += len;
   }
   for (int64_t i = ws.peeled - 1; i >= 0; --i) {
+    if (i >= kAhead) __builtin_prefetch(&node[order[i - kAhead]]);
     set.from_successor(node, gamma, order[i]);
     node[order[i]].indegree = 0;
   }
@@ -310,6 +311,7 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
       assert(at == n);
       // Peeled states, successors first: the small rounds, then the large ones by the team.
       for (int64_t i = peeled - 1; i >= round_begin; --i) {
+        if (i >= round_begin + kAhead) __builtin_prefetch(&node[order[i - kAhead]]);
         set.from_successor(node, gamma, order[i]);
       }
     }
@@ -318,7 +320,10 @@ int64_t evaluate_gathered(double gamma, std::span<double> values, EvaluationWork
       const int64_t rb = ws.rounds[r];
       const int64_t len = (r + 1 < ws.rounds.size() ? ws.rounds[r + 1] : round_begin) - rb;
       const int64_t b = rb + len * m / members, e = rb + len * (m + 1) / members;
-      for (int64_t i = b; i < e; ++i) set.from_successor(node, gamma, order[i]);
+      for (int64_t i = b; i < e; ++i) {
+        if (i + kAhead < e) __builtin_prefetch(&node[order[i + kAhead]]);
+        set.from_successor(node, gamma, order[i]);
+      }
       barrier.wait();
     }
     setters[m].grown = set.grown;
