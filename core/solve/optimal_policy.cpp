@@ -177,8 +177,7 @@ struct SweepCounts {
 // raises only the values of the states that switch, so every other value stays the last
 // evaluation's exact one, marks the switched states in eval.marks, and keeps eval.order intact.
 // (It gives up the Gauss-Seidel raises of states that keep their action, which matter little
-// once few states switch.) It decides inline whether to skip a state: most are skipped, so the
-// branch is predictable.
+// once few states switch.)
 //
 // Without `margins` (an early sweep, where so many states switch that the next sweep cannot
 // be checked), the sweep finds only each state's best edge and its current action's Q, not
@@ -230,12 +229,17 @@ SweepCounts improve(const SolveState& solve, const SweepPlan& plan) {
   std::mutex ties_mutex;
   parallel_for(0, mdp.num_states(), [&](int64_t b, int64_t e) {
     // Lowers slack[s] by its successors' growth bound; true when s is skipped.
+    // First, without reading successors: lowers slack[s] by the largest growth anywhere and
+    // returns true when that settles s (written without a branch: it settles 60-80 % of the
+    // states, in no predictable pattern).
+    auto settled_by_largest = [&](int64_t s) {
+      const double bound = static_cast<double>(slack[s]) - gamma * largest_growth;
+      const bool skip = bound > tol;
+      slack[s] = select(skip, float_below(bound), slack[s]);
+      return skip;
+    };
+    // Then by its successors' growth, for a state the largest growth did not settle.
     auto settled = [&](int64_t s) {
-      if (const double bound = static_cast<double>(slack[s]) - gamma * largest_growth;
-          bound > tol) {
-        slack[s] = float_below(bound);
-        return true;
-      }
       if (grown_bits != nullptr) {
         uint64_t any = 0;
         for (uint64_t edge = offsets[s]; edge < offsets[s + 1]; ++edge) {
@@ -392,11 +396,23 @@ SweepCounts improve(const SolveState& solve, const SweepPlan& plan) {
       }
       count = e - b;
     } else {
+      // Each block lists the states the largest growth leaves, then checks them by their
+      // successors, prefetching a listed state's successors 8 states ahead: warm re-solves'
+      // sweeps 5-15 % faster than deciding each state inline (listing without the prefetch
+      // was slower than inline; 8 ahead 3 % faster than 4).
+      StateId left[kBlock];
       for (int64_t from = b; from < e; from += kBlock) {
         const int64_t to = std::min(e, from + kBlock);
+        int64_t num_left = 0;
         for (int64_t s = from; s < to; ++s) {
+          left[num_left] = static_cast<StateId>(s);
+          num_left += !settled_by_largest(s);
+        }
+        for (int64_t i = 0; i < num_left; ++i) {
+          if (i + 8 < num_left) __builtin_prefetch(&next[offsets[left[i + 8]]]);
+          const StateId s = left[i];
           if (settled(s)) continue;
-          process(static_cast<StateId>(s));
+          process(s);
           ++count;
         }
         finish_block();
