@@ -228,10 +228,10 @@ SweepCounts improve(const SolveState& solve, const SweepPlan& plan) {
   ties.clear();
   std::mutex ties_mutex;
   parallel_for(0, mdp.num_states(), [&](int64_t b, int64_t e) {
-    // Lowers slack[s] by its successors' growth bound; true when s is skipped.
+    // Whether s is skipped, in two steps that each lower slack[s] when they settle it.
     // First, without reading successors: lowers slack[s] by the largest growth anywhere and
-    // returns true when that settles s (written without a branch: it settles 60-80 % of the
-    // states, in no predictable pattern).
+    // returns true when that settles s (written without a branch: in a warm re-solve it settles
+    // 64-81 % of the states, in no predictable pattern).
     auto settled_by_largest = [&](int64_t s) {
       const double bound = static_cast<double>(slack[s]) - gamma * largest_growth;
       const bool skip = bound > tol;
