@@ -14,9 +14,10 @@ Result<LearnInputs> read_learn_inputs(const Options& o) {
     return Error{"give at least one --mdp FILE --demos FILE pair"};
   }
   if (mdps.size() != demos.size()) {
-    return Error{"--mdp and --demos come in pairs (the i-th demonstrations are in the i-th MDP), "
-                 "but there are " + std::to_string(mdps.size()) + " --mdp and " +
-                 std::to_string(demos.size()) + " --demos"};
+    return Error{
+        "--mdp and --demos come in pairs (the i-th demonstrations are in the i-th MDP), "
+        "but there are " +
+        std::to_string(mdps.size()) + " --mdp and " + std::to_string(demos.size()) + " --demos"};
   }
   HorizonMode horizon = HorizonMode::kInfinite;
   if (Result<std::optional<std::string>> h = o.single("horizon"); !h) {
@@ -25,8 +26,10 @@ Result<LearnInputs> read_learn_inputs(const Options& o) {
     if (**h == "example") {
       horizon = HorizonMode::kExampleLength;
     } else if (**h != "infinite") {
-      return Error{"--horizon is 'infinite' (the policy's whole discounted sum, the default) or "
-                   "'example' (truncated to each example's length), got '" + **h + "'"};
+      return Error{
+          "--horizon is 'infinite' (the policy's whole discounted sum, the default) or "
+          "'example' (truncated to each example's length), got '" +
+          **h + "'"};
     }
   }
   LearnerOptions options;
@@ -78,8 +81,8 @@ void write_learner_json(std::ostream& out, const Learner& learner) {
   for (size_t k = 0; k < p.feature_names().size(); ++k) {
     out << (k ? ", " : "") << json_string(p.feature_names()[k]);
   }
-  out << "], \"examples\": " << p.num_examples()
-      << ", \"horizon\": " << (p.horizon() == HorizonMode::kInfinite ? "\"infinite\"" : "\"example\"")
+  out << "], \"examples\": " << p.num_examples() << ", \"horizon\": "
+      << (p.horizon() == HorizonMode::kInfinite ? "\"infinite\"" : "\"example\"")
       << ",\n \"weights\": " << array(r.w) << ",\n \"mu_expert\": " << array(p.mu_expert())
       << ",\n \"mu\": " << array(r.mu) << ",\n \"distance\": " << json_number(r.distance)
       << ", \"iterations\": " << r.iterations << ", \"best_iteration\": " << r.best_iteration
@@ -111,8 +114,8 @@ void write_learner_json(std::ostream& out, const Learner& learner) {
     out << (i ? ",\n  " : "\n  ") << "{\"iteration\": " << h.iteration
         << ", \"phase\": " << json_string(h.phase) << ", \"weights\": " << array(h.w)
         << ", \"mu\": " << array(h.mu) << ", \"distance\": " << json_number(h.distance)
-        << ", \"best_distance\": " << json_number(h.best_distance)
-        << ", \"facets\": " << h.facets << ", \"open_facets\": " << h.open_facets
+        << ", \"best_distance\": " << json_number(h.best_distance) << ", \"facets\": " << h.facets
+        << ", \"open_facets\": " << h.open_facets
         << ", \"solve_seconds\": " << json_number(h.solve_seconds)
         << ", \"geometry_seconds\": " << json_number(h.geometry_seconds);
     if (!std::isnan(h.mixture_distance)) {

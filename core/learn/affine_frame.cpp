@@ -56,7 +56,8 @@ Eigen::MatrixXd AffineFrame::complement() const {
   if (d == 0) return Eigen::MatrixXd::Identity(ambient_dim_, ambient_dim_);
   // The last K - d columns of Q in B = QR are orthonormal and orthogonal to B's columns.
   Eigen::HouseholderQR<Eigen::MatrixXd> qr(basis_);
-  const Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(ambient_dim_, ambient_dim_);
+  const Eigen::MatrixXd q =
+      qr.householderQ() * Eigen::MatrixXd::Identity(ambient_dim_, ambient_dim_);
   return q.rightCols(ambient_dim_ - d);
 }
 

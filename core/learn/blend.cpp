@@ -9,8 +9,8 @@ Result<std::vector<double>> blend_weights(std::span<const std::vector<double>> s
                                           std::span<const double> coefficients) {
   if (styles.empty()) return Error{"blending needs at least one style"};
   if (coefficients.size() != styles.size()) {
-    return Error{"blending " + std::to_string(styles.size()) + " styles needs as many coefficients, got " +
-                 std::to_string(coefficients.size())};
+    return Error{"blending " + std::to_string(styles.size()) +
+                 " styles needs as many coefficients, got " + std::to_string(coefficients.size())};
   }
   const size_t k = styles.front().size();
   double total = 0.0;
@@ -31,7 +31,8 @@ Result<std::vector<double>> blend_weights(std::span<const std::vector<double>> s
     }
     double norm = 0.0;
     for (double x : s) {
-      if (!std::isfinite(x)) return Error{"style " + std::to_string(i) + " has a non-finite weight"};
+      if (!std::isfinite(x))
+        return Error{"style " + std::to_string(i) + " has a non-finite weight"};
       norm += x * x;
     }
     norm = std::sqrt(norm);

@@ -24,7 +24,6 @@ Result<std::vector<double>> blend_weights(std::span<const std::vector<double>> s
 
 // blend_weights, then the optimal policy of the blend in mdp.
 Result<Solution> solve_blend(const Mdp& mdp, std::span<const std::vector<double>> styles,
-                             std::span<const double> coefficients,
-                             const SolveParams& params = {});
+                             std::span<const double> coefficients, const SolveParams& params = {});
 
 }  // namespace styleirl

@@ -94,7 +94,8 @@ bool ConvexLearner::known_saturated(const std::vector<double>& normal, double of
   const double offset_k = offset + n.dot(frame_.origin());
   const double tol = options().saturation_tolerance * scale();
   // The solved w's sorted by first coordinate: only those within kSameNormal of n(0) can match.
-  auto it = std::lower_bound(solved_.begin(), solved_.end(), std::make_pair(n(0) - kSameNormal, size_t{0}));
+  auto it = std::lower_bound(solved_.begin(), solved_.end(),
+                             std::make_pair(n(0) - kSameNormal, size_t{0}));
   for (; it != solved_.end() && it->first <= n(0) + kSameNormal; ++it) {
     const DiscoveredPolicy& p = policies()[it->second];
     bool same = true;
@@ -107,8 +108,9 @@ bool ConvexLearner::known_saturated(const std::vector<double>& normal, double of
 void ConvexLearner::note_solved() {
   while (solved_.size() < policies().size()) {
     const size_t j = solved_.size();
-    solved_.insert(std::upper_bound(solved_.begin(), solved_.end(), std::make_pair(policies()[j].w[0], j)),
-                   {policies()[j].w[0], j});
+    solved_.insert(
+        std::upper_bound(solved_.begin(), solved_.end(), std::make_pair(policies()[j].w[0], j)),
+        {policies()[j].w[0], j});
   }
 }
 
@@ -218,8 +220,8 @@ Result<Learner::Outcome> ConvexLearner::iterate(LearnerReport& report) {
         report.phase = choice->outside ? "outside" : "inside";
         report.facets = table_.size();
         report.open_facets = table_.open();
-        Eigen::VectorXd n = frame_.basis() * Eigen::Map<const Eigen::VectorXd>(
-                                                 choice->normal.data(), frame_.dim());
+        Eigen::VectorXd n =
+            frame_.basis() * Eigen::Map<const Eigen::VectorXd>(choice->normal.data(), frame_.dim());
         n.normalize();
         const double offset = choice->offset + n.dot(frame_.origin());
         Result<size_t> j = solve_policy({n.data(), static_cast<size_t>(n.size())}, report);

@@ -65,10 +65,10 @@ class ConvexLearner : public Learner {
 
   // Introspection (tests, UI): the current hull's facets in feature space.
   struct Facet {
-    std::vector<double> normal;   // unit, K entries
-    double offset = 0.0;          // normal . x <= offset on the hull
+    std::vector<double> normal;  // unit, K entries
+    double offset = 0.0;         // normal . x <= offset on the hull
     bool saturated = false;
-    std::vector<size_t> policies; // the policies whose mu are the facet's vertices
+    std::vector<size_t> policies;  // the policies whose mu are the facet's vertices
   };
   std::vector<Facet> facets() const;
   int span_dimension() const { return frame_.dim(); }

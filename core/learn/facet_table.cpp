@@ -18,7 +18,8 @@ void FacetTable::clear() {
 }
 
 void FacetTable::fill(Entry& e, const Context& context) const {
-  const Eigen::Map<const Eigen::VectorXd> n(e.normal.data(), static_cast<Eigen::Index>(e.normal.size()));
+  const Eigen::Map<const Eigen::VectorXd> n(e.normal.data(),
+                                            static_cast<Eigen::Index>(e.normal.size()));
   for (int v : e.vertices) e.offset = std::max(e.offset, n.dot(context.points[v]));
   e.beyond = n.dot(context.expert) - e.offset;
   e.distance = -1.0;
@@ -98,7 +99,8 @@ bool FacetTable::valid(const Item& item, bool open_only) const {
 
 void FacetTable::compact_if_stale() {
   const size_t limit = 4 * static_cast<size_t>(live_) + 4096;
-  if (beyond_all_.size() < limit && beyond_open_.size() < limit && near_open_.size() < limit) return;
+  if (beyond_all_.size() < limit && beyond_open_.size() < limit && near_open_.size() < limit)
+    return;
   beyond_all_ = {};
   beyond_open_ = {};
   near_open_ = {};
@@ -142,11 +144,13 @@ std::optional<FacetTable::Choice> FacetTable::choose(const Context& context,
       near_open_.pop();
       Entry& e = entries_[top.slot];
       if (e.distance < 0.0) {
-        Eigen::MatrixXd vertices(context.expert.size(), static_cast<Eigen::Index>(e.vertices.size()));
+        Eigen::MatrixXd vertices(context.expert.size(),
+                                 static_cast<Eigen::Index>(e.vertices.size()));
         for (size_t i = 0; i < e.vertices.size(); ++i) {
           vertices.col(static_cast<Eigen::Index>(i)) = context.points[e.vertices[i]];
         }
-        e.distance = (nearest_point_in_hull(vertices, context.expert).point - context.expert).norm();
+        e.distance =
+            (nearest_point_in_hull(vertices, context.expert).point - context.expert).norm();
         near_open_.push({e.distance, top.slot, e.generation, true});
       }
     }

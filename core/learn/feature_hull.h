@@ -57,7 +57,7 @@ class FeatureHull {
     std::span<const double> normal;  // unit, outward, dim() entries
     double offset = 0.0;             // the facet's plane is normal . x = offset
     int num_vertices = 0;
-    const void* handle = nullptr;    // for vertex_labels()
+    const void* handle = nullptr;  // for vertex_labels()
   };
 
   // The hull of n points (row-major n x dim) with the given labels. dim >= 1 and the points
@@ -99,10 +99,10 @@ class FeatureHull {
     std::vector<int> labels_;
   };
   struct Changes {
-    bool reset = false;               // every earlier facet is gone; `added` lists all facets
+    bool reset = false;  // every earlier facet is gone; `added` lists all facets
     std::vector<uint64_t> removed;
     FacetList added;
-    FacetList modified;               // same id, other vertices (a merge)
+    FacetList modified;  // same id, other vertices (a merge)
   };
   // The changes since the last clear_changes() (the first after build() is a reset). Apply
   // removed, then added, then modified. Clearing keeps the lists' memory for the next insertion.
@@ -122,8 +122,8 @@ class FeatureHull {
 
   int64_t num_facets() const;
   int64_t num_vertices() const;
-  int rebuilds() const;    // constructions after the first (error recovery)
-  bool joggled() const;    // the "QJ" fallback is in use
+  int rebuilds() const;  // constructions after the first (error recovery)
+  bool joggled() const;  // the "QJ" fallback is in use
   const std::string& options() const;
 
  private:

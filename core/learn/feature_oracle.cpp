@@ -51,8 +51,8 @@ void FeatureOracle::grow() {
 Status FeatureOracle::solve_in(size_t mdp, std::span<const double> w) {
   PerMdp& m = per_mdp_[mdp];
   const bool warm = m.has_solution && cosine(w, m.solution.weights) >= kWarmCosine;
-  if (Status s = solve_into(*problem_->mdps()[mdp], w, params_.solve, m.workspace, m.solution,
-                            warm);
+  if (Status s =
+          solve_into(*problem_->mdps()[mdp], w, params_.solve, m.workspace, m.solution, warm);
       !s) {
     return s;
   }

@@ -56,14 +56,22 @@ Status LearnerOptions::validate(int num_features) const {
 
 std::string_view to_string(StopReason reason) {
   switch (reason) {
-    case StopReason::kRunning: return "running";
-    case StopReason::kConverged: return "converged";
-    case StopReason::kMaxIterations: return "max_iterations";
-    case StopReason::kPatience: return "no_improvement";
-    case StopReason::kTimeBudget: return "time_budget";
-    case StopReason::kTargetReached: return "target_distance";
-    case StopReason::kCancelled: return "cancelled";
-    case StopReason::kFailed: return "failed";
+    case StopReason::kRunning:
+      return "running";
+    case StopReason::kConverged:
+      return "converged";
+    case StopReason::kMaxIterations:
+      return "max_iterations";
+    case StopReason::kPatience:
+      return "no_improvement";
+    case StopReason::kTimeBudget:
+      return "time_budget";
+    case StopReason::kTargetReached:
+      return "target_distance";
+    case StopReason::kCancelled:
+      return "cancelled";
+    case StopReason::kFailed:
+      return "failed";
   }
   return "unknown";
 }

@@ -34,10 +34,10 @@
 namespace styleirl {
 
 struct StopCriteria {
-  int max_iterations = 100;         // >= 1
-  int patience = 0;                 // 0: no "no improvement" stop
-  double time_budget_seconds = 0.0; // 0: none
-  double target_distance = 0.0;     // stop once the best distance is <= this
+  int max_iterations = 100;          // >= 1
+  int patience = 0;                  // 0: no "no improvement" stop
+  double time_budget_seconds = 0.0;  // 0: none
+  double target_distance = 0.0;      // stop once the best distance is <= this
   const std::atomic<bool>* cancel = nullptr;
 
   Status validate() const;
@@ -75,27 +75,27 @@ std::string_view to_string(StopReason reason);
 
 // One iteration, as the learners report it.
 struct LearnerReport {
-  int iteration = 0;                 // 1-based
-  std::string phase;                 // the algorithm's step kind ("al", "probe", "facet", ...)
-  std::vector<double> w;             // the unit weights solved
-  std::vector<double> mu;            // mu(w)
-  double distance = 0.0;             // ||mu_E - mu(w)||
-  double best_distance = 0.0;        // min over all iterations so far
-  int64_t facets = 0;                // hull facets (Convex AL's hull phase; 0 otherwise)
-  int64_t open_facets = 0;           //   of which not saturated
-  double solve_seconds = 0.0;        // this iteration's solves
-  double geometry_seconds = 0.0;     // this iteration's hull, facet choice, QPs, projections
+  int iteration = 0;              // 1-based
+  std::string phase;              // the algorithm's step kind ("al", "probe", "facet", ...)
+  std::vector<double> w;          // the unit weights solved
+  std::vector<double> mu;         // mu(w)
+  double distance = 0.0;          // ||mu_E - mu(w)||
+  double best_distance = 0.0;     // min over all iterations so far
+  int64_t facets = 0;             // hull facets (Convex AL's hull phase; 0 otherwise)
+  int64_t open_facets = 0;        //   of which not saturated
+  double solve_seconds = 0.0;     // this iteration's solves
+  double geometry_seconds = 0.0;  // this iteration's hull, facet choice, QPs, projections
   // AL methods: the mixed policy's distance ||mu_E - mu_bar|| after this iteration (NaN else).
   double mixture_distance = std::numeric_limits<double>::quiet_NaN();
 };
 
 // A solved reward and its feature expectations.
 struct DiscoveredPolicy {
-  std::vector<double> w;      // unit
-  std::vector<double> mu;     // mean over the examples
-  std::vector<double> mu_sum; // sum over the examples (refinement extends it)
-  double distance = 0.0;      // ||mu_E - mu||
-  int iteration = 0;          // the iteration that found it
+  std::vector<double> w;       // unit
+  std::vector<double> mu;      // mean over the examples
+  std::vector<double> mu_sum;  // sum over the examples (refinement extends it)
+  double distance = 0.0;       // ||mu_E - mu||
+  int iteration = 0;           // the iteration that found it
 };
 
 struct LearnerResult {
@@ -179,8 +179,8 @@ class Learner {
   int segment_start_ = 0;  // iteration count when the limits were last reset (refinement)
   double seconds_ = 0.0, segment_seconds_ = 0.0;
   double geometry_seconds_ = 0.0;
-  size_t best_ = 0;            // index of the policy nearest mu_E
-  int last_improvement_ = 0;   // the iteration that last lowered the best distance
+  size_t best_ = 0;           // index of the policy nearest mu_E
+  int last_improvement_ = 0;  // the iteration that last lowered the best distance
   bool solved_this_step_ = false;
 };
 

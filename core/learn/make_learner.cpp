@@ -8,9 +8,12 @@ namespace styleirl {
 
 std::string_view to_string(Algorithm algorithm) {
   switch (algorithm) {
-    case Algorithm::kConvex: return "convex";
-    case Algorithm::kProjection: return "projection";
-    case Algorithm::kMaxMargin: return "maxmargin";
+    case Algorithm::kConvex:
+      return "convex";
+    case Algorithm::kProjection:
+      return "projection";
+    case Algorithm::kMaxMargin:
+      return "maxmargin";
   }
   return "unknown";
 }

@@ -16,7 +16,7 @@ namespace styleirl {
 struct ProblemFiles {
   std::vector<std::unique_ptr<Mdp>> mdps;  // one per pair (a file named twice is read twice)
   std::vector<std::pair<std::string, std::string>> paths;  // (mdp, demos) per pair
-  std::vector<Example> examples;  // sources "<demos file>, trajectory <i>"
+  std::vector<Example> examples;                           // sources "<demos file>, trajectory <i>"
 };
 
 // Loads and validates every pair (errors name the file, trajectory and step). The examples

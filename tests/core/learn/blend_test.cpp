@@ -40,7 +40,8 @@ TEST_CASE("invalid blends are clear errors", "[learn][blend]") {
   };
   CHECK(error_of({}, {}) == "blending needs at least one style");
   CHECK(error_of(two, {1}).find("needs as many coefficients") != std::string::npos);
-  CHECK(error_of(two, {1, std::nan("")}).find("blend coefficient 1 must be a finite number >= 0") == 0);
+  CHECK(error_of(two, {1, std::nan("")}).find("blend coefficient 1 must be a finite number >= 0") ==
+        0);
   CHECK(error_of(two, {1, -1}).find("blend coefficient 1") == 0);
   CHECK(error_of(two, {0, 0}) == "blend coefficients must not all be zero");
   CHECK(error_of({{1, 0}, {1, 0, 0}}, {1, 1}).find("style 1 has 3 weights") == 0);

@@ -104,7 +104,9 @@ Mdp one_step(const std::vector<std::vector<float>>& phis) {
   return std::move(*m);
 }
 
-Trajectory take(int action) { return Trajectory{{{0, action}, {static_cast<StateId>(action + 1), 0}}}; }
+Trajectory take(int action) {
+  return Trajectory{{{0, action}, {static_cast<StateId>(action + 1), 0}}};
+}
 
 ConvexLearner& as_convex(Learner& l) { return dynamic_cast<ConvexLearner&>(l); }
 
@@ -156,9 +158,9 @@ TEST_CASE("Convex AL recovers planted rewards on random MDPs", "[learn][convex]"
     for (int a = 0; a < 2; ++a) {
       LearnerOptions al = o;
       al.stop.patience = 20;
-      std::unique_ptr<Learner> l = learner_of(
-          a == 0 ? Algorithm::kProjection : Algorithm::kMaxMargin,
-          problem_of({{&mdp, expert, "planted"}}), al);
+      std::unique_ptr<Learner> l =
+          learner_of(a == 0 ? Algorithm::kProjection : Algorithm::kMaxMargin,
+                     problem_of({{&mdp, expert, "planted"}}), al);
       run(*l);
       if (l->result().distance > bound) {
         ++al_miss[a];
@@ -169,8 +171,8 @@ TEST_CASE("Convex AL recovers planted rewards on random MDPs", "[learn][convex]"
   }
   WARN("planted rewards, " << cases << " cases: Convex AL iterations " << iterations.str()
                            << "; projection missed " << al_miss[0] << " (worst distance "
-                           << al_worst[0] << "), max-margin missed " << al_miss[1]
-                           << " (worst " << al_worst[1] << ")");
+                           << al_worst[0] << "), max-margin missed " << al_miss[1] << " (worst "
+                           << al_worst[1] << ")");
 }
 
 TEST_CASE("Convex AL finds the closest optimal policy that brute force finds", "[learn][convex]") {
@@ -218,9 +220,9 @@ TEST_CASE("Convex AL finds the closest optimal policy that brute force finds", "
 TEST_CASE("Convex AL over examples from two MDPs matches brute force", "[learn][convex]") {
   const Mdp a = random_mdp(4, 2, 3, 901, 0.8);
   const Mdp b = random_mdp(3, 3, 3, 902, 0.8);
-  LearningProblem problem = problem_of(
-      {{&a, random_walk(a, 0, 30, 1), "a"}, {&b, random_walk(b, 0, 30, 2), "b"},
-       {&a, random_walk(a, 2, 30, 3), "a2"}});
+  LearningProblem problem = problem_of({{&a, random_walk(a, 0, 30, 1), "a"},
+                                        {&b, random_walk(b, 0, 30, 2), "b"},
+                                        {&a, random_walk(a, 2, 30, 3), "a2"}});
   const std::vector<std::vector<double>> all = all_policy_mus(problem);
   const double target = min_distance(extreme_points(all), problem.mu_expert());
   LearnerOptions o;
@@ -329,7 +331,7 @@ TEST_CASE("Convex AL handles degenerate feature expectations", "[learn][convex]"
       for (int a = 0; a < base.num_actions(s); ++a) {
         const EdgeId e = base.first_edge(s) + static_cast<EdgeId>(a);
         std::vector<float> phi(base.phi(e).begin(), base.phi(e).end());
-        phi[1] = 0.25f;                 // constant
+        phi[1] = 0.25f;  // constant
         b.add_action(base.next(e), phi);
       }
     }

@@ -155,7 +155,8 @@ TEST_CASE("one-dimensional hulls are the two extremes", "[learn][hull]") {
   REQUIRE(hull.ok());
   std::vector<Plane> ps = planes(*hull);
   REQUIRE(ps.size() == 2);
-  std::sort(ps.begin(), ps.end(), [](const Plane& a, const Plane& b) { return a.normal[0] < b.normal[0]; });
+  std::sort(ps.begin(), ps.end(),
+            [](const Plane& a, const Plane& b) { return a.normal[0] < b.normal[0]; });
   CHECK(ps[0].offset == 1.0);  // -x <= 1
   CHECK(ps[0].labels == std::vector<int>{1});
   CHECK(ps[1].offset == 2.0);

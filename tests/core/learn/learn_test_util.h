@@ -14,8 +14,8 @@
 
 namespace styleirl::testing {
 
-inline Mdp random_mdp(int64_t states, int actions, int features, uint64_t seed,
-                      double gamma = 0.9, int quantize = 0) {
+inline Mdp random_mdp(int64_t states, int actions, int features, uint64_t seed, double gamma = 0.9,
+                      int quantize = 0) {
   RandomMdpSpec spec;
   spec.states = states;
   spec.actions = actions;

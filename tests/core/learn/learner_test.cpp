@@ -159,7 +159,8 @@ TEST_CASE("learners stop on each criterion", "[learn][learner]") {
 TEST_CASE("invalid learner options are clear errors", "[learn][learner]") {
   const Fixture f;
   auto error_of = [&](LearnerOptions o) {
-    Result<std::unique_ptr<Learner>> l = make_learner(Algorithm::kConvex, problem_of(f.examples()), o);
+    Result<std::unique_ptr<Learner>> l =
+        make_learner(Algorithm::kConvex, problem_of(f.examples()), o);
     REQUIRE(!l.ok());
     return l.error();
   };
@@ -167,7 +168,8 @@ TEST_CASE("invalid learner options are clear errors", "[learn][learner]") {
   o.initial_weights = {1.0, std::nan(""), 0.0};
   CHECK(error_of(o).find("initial_weights must be finite") != std::string::npos);
   o.initial_weights = {1.0, 2.0};
-  CHECK(error_of(o).find("initial_weights has 2 entries, but the problem has 3") != std::string::npos);
+  CHECK(error_of(o).find("initial_weights has 2 entries, but the problem has 3") !=
+        std::string::npos);
   o.initial_weights = {0.0, 0.0, 0.0};
   CHECK(error_of(o).find("must not be all zero") != std::string::npos);
   o = {};

@@ -70,7 +70,8 @@ TEST_CASE("a policy's mu is Eq. 6 from the first state, or truncated to the exam
   REQUIRE(sol.ok());
   const Trajectory t = random_walk(m, 7, 12, 3);
   Result<LearningProblem> inf = LearningProblem::create({{&m, t, "x"}});
-  Result<LearningProblem> fin = LearningProblem::create({{&m, t, "x"}}, HorizonMode::kExampleLength);
+  Result<LearningProblem> fin =
+      LearningProblem::create({{&m, t, "x"}}, HorizonMode::kExampleLength);
   REQUIRE(inf.ok());
   REQUIRE(fin.ok());
   const std::vector<double> exact = policy_feature_expectations(m, sol->policy, 7);

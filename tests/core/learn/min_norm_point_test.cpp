@@ -122,8 +122,8 @@ TEST_CASE("min_norm_point handles degenerate point sets", "[learn][min_norm_poin
   }
   SECTION("nearly affinely dependent points") {
     Eigen::MatrixXd p(3, 4);
-    p << 1, 1, 1, 1,         //
-        -1, 1, 0, 0,         //
+    p << 1, 1, 1, 1,  //
+        -1, 1, 0, 0,  //
         0, 0, 1e-9, -1e-9;
     const MinNormPointResult r = min_norm_point(p);
     check_contract(p, r);
@@ -131,10 +131,11 @@ TEST_CASE("min_norm_point handles degenerate point sets", "[learn][min_norm_poin
   }
 }
 
-TEST_CASE("nearest_point_in_hull is the min-norm point of the shifted points", "[learn][min_norm_point]") {
+TEST_CASE("nearest_point_in_hull is the min-norm point of the shifted points",
+          "[learn][min_norm_point]") {
   Eigen::MatrixXd simplex(3, 3);  // a triangle in the z = 0 plane
-  simplex << 0, 1, 0,  //
-      0, 0, 1,         //
+  simplex << 0, 1, 0,             //
+      0, 0, 1,                    //
       0, 0, 0;
   const MinNormPointResult above = nearest_point_in_hull(simplex, Eigen::Vector3d(0.2, 0.2, 1.0));
   CHECK((above.point - Eigen::Vector3d(0.2, 0.2, 0.0)).norm() < 1e-12);

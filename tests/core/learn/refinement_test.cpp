@@ -62,7 +62,8 @@ TEST_CASE("refinement extends every known policy to the new examples only", "[le
   }
 }
 
-TEST_CASE("without kept policies, refinement re-solves and gets the same numbers", "[learn][refine]") {
+TEST_CASE("without kept policies, refinement re-solves and gets the same numbers",
+          "[learn][refine]") {
   const Mdp a = random_mdp(50, 4, 3, 41);
   const std::vector<Example> first = {{&a, random_walk(a, 0, 50, 1), "a"}};
   const std::vector<Example> more = {{&a, random_walk(a, 5, 50, 2), "a2"}};

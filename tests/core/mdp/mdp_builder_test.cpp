@@ -99,7 +99,8 @@ TEST_CASE("builder rejects each invalid MDP with a message naming the problem", 
 }
 
 TEST_CASE("builder rejects empty and repeated feature names", "[mdp]") {
-  for (const auto& names : {std::vector<std::string>{"a", ""}, std::vector<std::string>{"a", "a"}}) {
+  for (const auto& names :
+       {std::vector<std::string>{"a", ""}, std::vector<std::string>{"a", "a"}}) {
     MdpBuilder b(names);
     b.add_state();
     b.add_action(0, std::vector<float>{0.f, 0.f});

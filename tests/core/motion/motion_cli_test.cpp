@@ -144,7 +144,8 @@ TEST_CASE("motion info and graph on the real cmu_daz set", "[cli][motion][mocap]
   CHECK(g["largest_component"].get<int>() > 10);
 }
 
-TEST_CASE("motion starter writes the library; motion bench times a generated set", "[cli][motion]") {
+TEST_CASE("motion starter writes the library; motion bench times a generated set",
+          "[cli][motion]") {
   testing::TempDir dir;
   Run starter = run({"motion", "starter", "--out", dir.path().string()});
   REQUIRE(starter.code == 0);
@@ -162,8 +163,7 @@ TEST_CASE("motion starter writes the library; motion bench times a generated set
   CHECK(run({"motion", "bench", "--clips", "0"}).code == 1);
 }
 
-TEST_CASE("motion play writes a path of clips as one BVH take, its feet planted",
-          "[cli][motion]") {
+TEST_CASE("motion play writes a path of clips as one BVH take, its feet planted", "[cli][motion]") {
   testing::TempDir dir;
   const std::string m = STYLEIRL_SOURCE_DIR "/assets/motions/";
   const std::vector<std::string> files = {m + "stand_idle.bvh", m + "walk_start.bvh",
