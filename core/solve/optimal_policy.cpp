@@ -582,9 +582,10 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   // near 3.4e38) the sweeps read the doubles only.
   const bool use_shadow = value_bound < 1e30;
   const double shadow_error = mdp.gamma() * (0x1p-22 * value_bound + 0x1p-148);
-  // The copy is stale, or stale at the states an incremental evaluation re-valued (listed).
+  // The copy is stale: no sweep has filled it since the last full evaluation (which may use
+  // the scratch). The sweeps keep it current, and after an incremental evaluation the states
+  // it re-valued are refilled at once.
   bool shadow_stale = true;
-  const std::vector<StateId>* revalued = nullptr;
   bool few_grew = false;
   // The last evaluation classified growth (it followed a sweep with margins that switched
   // fewer than check_below states), so the next sweep checks; and its largest growth.
@@ -622,16 +623,11 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
     solution.sweeps_without_margins += !margins;
     ++iterations;
     t = Clock::now();
-    // The copy is refilled where values changed since the last sweep: everywhere after a full
-    // evaluation (which may use the scratch), at the re-valued states after an incremental one.
     uint32_t* shadow = nullptr;
     if (use_shadow) {
-      shadow = shadow_stale || revalued != nullptr
-                   ? fill_shadow(solution.values, ws.evaluation.scratch,
-                                 shadow_stale ? nullptr : revalued)
-                   : ws.evaluation.scratch.data();
-      shadow_stale = false;  // the sweep keeps the copy current
-      revalued = nullptr;
+      shadow = shadow_stale ? fill_shadow(solution.values, ws.evaluation.scratch, nullptr)
+                            : ws.evaluation.scratch.data();
+      shadow_stale = false;
     }
     const SweepCounts counts =
         improve(state, SweepPlan{margins, check ? ws.growth_classes.data() : nullptr,
@@ -673,7 +669,7 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
                           : -1;
     if (grown >= 0) {
       ++solution.incremental_evaluations;
-      revalued = &ws.evaluation.dirty;
+      if (use_shadow) fill_shadow(solution.values, ws.evaluation.scratch, &ws.evaluation.dirty);
     } else {
       shadow_stale = true;
       grown = evaluate_gathered(mdp.gamma(), solution.values, ws.evaluation, grow,
