@@ -106,3 +106,11 @@ styleirl_warnings(styleirl_motion_cli_tests)
 catch_discover_tests(styleirl_motion_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS cli
                      SKIP_REGULAR_EXPRESSION "SKIPPED: the real motion-capture data")
 # End of motion.
+
+# Formatting: every C++ source under app/, core/, render/ and tests/ matches .clang-format.
+find_program(STYLEIRL_CLANG_FORMAT NAMES clang-format clang-format-14)
+add_test(NAME "style: sources match .clang-format"
+         COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/style/format_check.sh" "${PROJECT_SOURCE_DIR}"
+                 "${STYLEIRL_CLANG_FORMAT}")
+set_tests_properties("style: sources match .clang-format" PROPERTIES LABELS style
+                     PASS_REGULAR_EXPRESSION "^format check: [0-9]+ files match")
