@@ -329,8 +329,7 @@ SweepCounts improve(const SolveState& solve, const SweepPlan& plan) {
         std::atomic_ref<uint32_t>(shadow[s]).store(float_bits_below(updated),
                                                    std::memory_order_relaxed);
       }
-      node[s].reward = r[chosen];
-      node[s].succ = next[chosen];
+      node[s].take(r[chosen], next[chosen]);
       node[s].indegree = float_bits_above(std::max(updated - old, 0.0));
       if (late) mark[s] = switches;
     };
@@ -496,9 +495,7 @@ double start_pass(const Mdp& mdp, const RewardRange& rewards, double* r, Policy&
           }
           policy[s] = static_cast<int32_t>(chosen - offsets[s]);
         }
-        node[s].reward = r[chosen];
-        local_same &= node[s].succ == next[chosen];
-        node[s].succ = next[chosen];
+        local_same &= node[s].take(r[chosen], next[chosen]);
       }
     }
     const std::lock_guard<std::mutex> lock(mutex);
@@ -652,8 +649,7 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
       for (const TiePick& tie : ws.ties) {
         const uint64_t edge = mdp.first_edge(tie.state) + static_cast<uint64_t>(tie.action);
         solution.policy[tie.state] = tie.action;
-        ws.evaluation.nodes[tie.state].reward = r[edge];
-        ws.evaluation.nodes[tie.state].succ = mdp.next(edge);
+        ws.evaluation.nodes[tie.state].take(r[edge], mdp.next(edge));
         ws.slack[tie.state] = 0.0f;
         if (check) ws.evaluation.marks[tie.state] = 1;
       }

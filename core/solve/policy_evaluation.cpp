@@ -84,9 +84,7 @@ void evaluate_policy(const Mdp& mdp, std::span<const double> edge_rewards, const
     for (int64_t s = b; s < e; ++s) {
       assert(policy[s] >= 0 && policy[s] < mdp.num_actions(static_cast<StateId>(s)));
       const EdgeId edge = mdp.first_edge(static_cast<StateId>(s)) + static_cast<EdgeId>(policy[s]);
-      node[s].reward = edge_rewards[edge];
-      same &= node[s].succ == mdp.next(edge);
-      node[s].succ = mdp.next(edge);
+      same &= node[s].take(edge_rewards[edge], mdp.next(edge));
     }
     if (!same) same_graph.store(false, std::memory_order_relaxed);
   });

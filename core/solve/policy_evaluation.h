@@ -37,6 +37,15 @@ struct EvaluationWorkspace {
     double reward;      // reward of the chosen action
     StateId succ;       // successor under the policy
     uint32_t indegree;  // unpeeled predecessors; 0 once the state is valued
+
+    // Takes the chosen edge's reward and successor; says whether the successor was already
+    // that one (when it is for every state, the policy graph is the one last ordered).
+    bool take(double edge_reward, StateId edge_next) {
+      const bool same = succ == edge_next;
+      reward = edge_reward;
+      succ = edge_next;
+      return same;
+    }
   };
   LargeVector<Node> nodes;
   LargeVector<StateId> order;
