@@ -57,6 +57,73 @@ double measure_read_bandwidth(const Mdp& mdp) {
   return best;
 }
 
+// What policy iteration's passes cost at their leanest on this machine, to set the solve
+// against: a bare improvement sweep (each state's best action by r + gamma * v[next], over the
+// MDP's next states, the rewards and a float copy of the values: what the solver's sweeps read,
+// without the margins, bounds and bookkeeping) and one full evaluation (counting, peeling,
+// back-filling). Best of three each. Run after peak memory is read: it allocates 40 MB of its
+// own.
+struct PassFloor {
+  double sweep_seconds = 0.0;
+  double evaluation_seconds = 0.0;
+};
+
+PassFloor measure_pass_floor(const Mdp& mdp, const SolveWorkspace& ws, const Solution& solution) {
+  const int64_t n = mdp.num_states();
+  const double gamma = mdp.gamma();
+  std::vector<float> v(static_cast<size_t>(n));
+  for (int64_t s = 0; s < n; ++s) v[s] = static_cast<float>(solution.values[s]);
+  std::vector<int32_t> best_action(static_cast<size_t>(n));
+  const double* r = ws.edge_rewards.data();
+  const StateId* next = mdp.next_states().data();
+  PassFloor floor{INFINITY, INFINITY};
+  for (int pass = 0; pass < 3; ++pass) {
+    const auto t = std::chrono::steady_clock::now();
+    parallel_for(0, n, [&](int64_t b, int64_t e) {
+      for (int64_t s = b; s < e; ++s) {
+        const EdgeId first = mdp.first_edge(static_cast<StateId>(s));
+        const EdgeId last = first + static_cast<EdgeId>(mdp.num_actions(static_cast<StateId>(s)));
+        double best = -INFINITY;
+        EdgeId chosen = first;
+        for (EdgeId edge = first; edge < last; ++edge) {
+          const double q = r[edge] + gamma * static_cast<double>(v[next[edge]]);
+          chosen = q > best ? edge : chosen;
+          best = q > best ? q : best;
+        }
+        best_action[s] = static_cast<int32_t>(chosen - first);
+      }
+    });
+    floor.sweep_seconds = std::min(floor.sweep_seconds, seconds_since(t));
+  }
+  EvaluationWorkspace evaluation;
+  evaluation.prepare(n);
+  std::vector<double> values(static_cast<size_t>(n));
+  // The evaluation proper, as the solver runs it once a sweep has filled the nodes, of the
+  // first policy a cold solve evaluates (the myopic one: each state's largest reward) and of
+  // the last; the cheaper counts (policy graphs differ in depth and cycles).
+  Policy myopic(static_cast<size_t>(n));
+  parallel_for(0, n, [&](int64_t b, int64_t e) {
+    for (int64_t s = b; s < e; ++s) {
+      const EdgeId first = mdp.first_edge(static_cast<StateId>(s));
+      const EdgeId last = first + static_cast<EdgeId>(mdp.num_actions(static_cast<StateId>(s)));
+      EdgeId chosen = first;
+      for (EdgeId edge = first + 1; edge < last; ++edge)
+        chosen = r[edge] > r[chosen] ? edge : chosen;
+      myopic[s] = static_cast<int32_t>(chosen - first);
+    }
+  });
+  const Policy* const policies[] = {&myopic, &solution.policy};
+  for (const Policy* policy : policies) {
+    evaluate_policy(mdp, ws.edge_rewards, *policy, values, evaluation);  // fills the nodes
+    for (int pass = 0; pass < 3; ++pass) {
+      const auto t = std::chrono::steady_clock::now();
+      evaluate_gathered(gamma, values, evaluation);
+      floor.evaluation_seconds = std::min(floor.evaluation_seconds, seconds_since(t));
+    }
+  }
+  return floor;
+}
+
 }  // namespace
 
 Status run_bench_solve(const std::vector<std::string>& args, std::ostream& out) {
@@ -127,6 +194,12 @@ Status run_bench_solve(const std::vector<std::string>& args, std::ostream& out) 
   const double bound_seconds = bound_bytes / bandwidth;
   const double mdp_mb = static_cast<double>(mdp->array_bytes()) / 1e6;
   const double peak_mb = static_cast<double>(peak_rss_bytes()) / 1e6;
+  // Policy iteration's floor: the reward pass at the bound, then the cold solve's sweeps (in
+  // states read, as full sweeps) and its full evaluations, each at the speed of the lean pass.
+  const PassFloor pass = measure_pass_floor(*mdp, workspace, solution);
+  const int full_evaluations = cold.iterations - cold.incremental;
+  const double floor_seconds = bound_seconds + full_sweeps(cold.processed) * pass.sweep_seconds +
+                               full_evaluations * pass.evaluation_seconds;
 
   out << "{\"states\": " << mdp->num_states() << ", \"edges\": " << mdp->num_edges()
       << ", \"features\": " << mdp->num_features() << ", \"gamma\": " << json_number(spec.gamma)
@@ -150,6 +223,11 @@ Status run_bench_solve(const std::vector<std::string>& args, std::ostream& out) 
       << ", \"bandwidth_gb_per_s\": " << json_number(bandwidth / 1e9)
       << ", \"bound_seconds\": " << json_number(bound_seconds)
       << ", \"ratio\": " << json_number(cold.seconds / bound_seconds)
+      << ", \"bare_sweep_seconds\": " << json_number(pass.sweep_seconds)
+      << ", \"full_evaluation_seconds\": " << json_number(pass.evaluation_seconds)
+      << ", \"solve_full_evaluations\": " << full_evaluations
+      << ", \"floor_seconds\": " << json_number(floor_seconds)
+      << ", \"floor_ratio\": " << json_number(floor_seconds / bound_seconds)
       << ", \"mdp_mb\": " << json_number(mdp_mb) << ", \"peak_rss_mb\": " << json_number(peak_mb)
       << ", \"memory_ratio\": " << json_number(peak_mb / mdp_mb) << "}\n";
   return {};

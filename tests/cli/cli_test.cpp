@@ -142,13 +142,25 @@ TEST_CASE("bench solve reports speed, the memory bound and peak memory", "[cli]"
   CHECK(j["edges"] == 100000);
   CHECK(j["features"] == 3);
   for (const char* key : {"solve_seconds", "resolve_seconds", "bound_seconds", "ratio",
-                          "peak_rss_mb", "bandwidth_gb_per_s", "mdp_mb"}) {
+                          "peak_rss_mb", "bandwidth_gb_per_s", "mdp_mb", "bare_sweep_seconds",
+                          "full_evaluation_seconds", "floor_seconds", "floor_ratio"}) {
     INFO(key);
     REQUIRE(j.contains(key));
     CHECK(j[key].get<double>() > 0.0);
   }
   CHECK(j["ratio"].get<double>() ==
         Approx(j["solve_seconds"].get<double>() / j["bound_seconds"].get<double>()));
+  // The floor: the bound, then the cold solve's sweeps and full evaluations at the lean passes.
+  const int full_evaluations =
+      j["solve_iterations"].get<int>() - j["solve_incremental_evaluations"].get<int>();
+  CHECK(j["solve_full_evaluations"] == full_evaluations);
+  CHECK(full_evaluations >= 1);
+  CHECK(j["floor_seconds"].get<double>() ==
+        Approx(j["bound_seconds"].get<double>() +
+               j["solve_full_sweeps"].get<double>() * j["bare_sweep_seconds"].get<double>() +
+               full_evaluations * j["full_evaluation_seconds"].get<double>()));
+  CHECK(j["floor_ratio"].get<double>() ==
+        Approx(j["floor_seconds"].get<double>() / j["bound_seconds"].get<double>()));
   // A cold solve's first sweep, from the myopic policy, needs no margins.
   CHECK(j["solve_sweeps_without_margins"].get<int>() >= 1);
 }
