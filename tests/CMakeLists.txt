@@ -15,6 +15,7 @@ add_executable(styleirl_core_tests
   core/solve/policy_evaluation_test.cpp
   core/solve/rewards_test.cpp
   core/solve/feature_expectations_test.cpp
+  core/util/parallel_test.cpp
 )
 target_link_libraries(styleirl_core_tests PRIVATE styleirl_core styleirl_catch_main)
 target_compile_definitions(styleirl_core_tests PRIVATE

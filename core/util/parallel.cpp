@@ -19,24 +19,31 @@ int worker_count() {
 }
 
 void parallel_for(int64_t begin, int64_t end, const std::function<void(int64_t, int64_t)>& body,
-                  int64_t serial_below) {
+                  int64_t serial_below, int threads) {
   const int64_t n = end - begin;
   if (n <= 0) return;
-  const int64_t workers = std::min<int64_t>(worker_count(), std::max<int64_t>(1, n / 1024));
+  const int64_t workers =
+      std::min<int64_t>(threads > 0 ? threads : worker_count(), std::max<int64_t>(1, n / 1024));
   if (n < serial_below || workers <= 1) {
     body(begin, end);
     return;
   }
-  std::vector<std::thread> threads;
-  threads.reserve(static_cast<size_t>(workers - 1));
-  const int64_t chunk = (n + workers - 1) / workers;
-  for (int64_t w = 1; w < workers; ++w) {
-    const int64_t b = begin + w * chunk;
-    const int64_t e = std::min(end, b + chunk);
-    if (b < e) threads.emplace_back([&body, b, e] { body(b, e); });
-  }
-  body(begin, std::min(end, begin + chunk));
-  for (auto& t : threads) t.join();
+  constexpr int64_t kChunksPerWorker = 16;
+  const int64_t share = (n + workers * kChunksPerWorker - 1) / (workers * kChunksPerWorker);
+  const int64_t chunk = std::max<int64_t>(1024, (share + 63) / 64 * 64);
+  std::atomic<int64_t> next_chunk{begin};
+  auto work = [&] {
+    while (true) {
+      const int64_t b = next_chunk.fetch_add(chunk, std::memory_order_relaxed);
+      if (b >= end) return;
+      body(b, std::min(end, b + chunk));
+    }
+  };
+  std::vector<std::thread> others;
+  others.reserve(static_cast<size_t>(workers - 1));
+  for (int64_t w = 1; w < workers; ++w) others.emplace_back(work);
+  work();
+  for (auto& t : others) t.join();
 }
 
 void SpinBarrier::wait() {

@@ -1,8 +1,14 @@
 #pragma once
-// parallel_for: splits [begin, end) into contiguous chunks, one per worker thread, and calls
-// body(chunk_begin, chunk_end) on each. Chunks are disjoint, so bodies may write to
-// per-index outputs without locks. Ranges shorter than `serial_below` run on the caller's
-// thread (thread start-up costs tens of microseconds, more than small MDPs take to sweep).
+// parallel_for: splits [begin, end) into contiguous, disjoint chunks and calls
+// body(chunk_begin, chunk_end) once on each, from the worker threads, so bodies may write to
+// per-index outputs without locks. The workers take the chunks in order as they finish the
+// ones before, about 16 each: on a shared machine one thread may run slower than the other
+// (another tenant's load, a preempted virtual CPU), and with one fixed share a thread the
+// whole call waited for the slower (improvement sweeps on the 2-core host: 12-17 % less time
+// cold, 10 % warm). A body may thus be called several times on one thread. Chunks start at
+// multiples of 64 indices from begin (and are at least 1,024 long). Ranges shorter than
+// `serial_below` run on the caller's thread (thread start-up costs tens of microseconds, more
+// than small MDPs take to sweep).
 
 #include <atomic>
 #include <cstdint>
@@ -14,8 +20,9 @@ namespace styleirl {
 // hardware concurrency (at least 1).
 int worker_count();
 
+// threads: how many run the chunks (0: worker_count()), at most one per 1,024 indices.
 void parallel_for(int64_t begin, int64_t end, const std::function<void(int64_t, int64_t)>& body,
-                  int64_t serial_below = 1 << 15);
+                  int64_t serial_below = 1 << 15, int threads = 0);
 
 // A barrier for a team of threads that meet often (hundreds of times an evaluation): waiting
 // spins briefly (no system call while every member runs), then yields, so it does not starve a
