@@ -72,21 +72,21 @@ endif()
 # rest of core's tests. STYLEIRL_MOCAP_DIR is the real motion-capture data next to the checkout;
 # the tests that need it say they are skipped when it is absent.
 add_executable(styleirl_motion_tests
-  core/motion/bvh_check_test.cpp
-  core/motion/motion_import_test.cpp
-  core/motion/normalize_test.cpp
-  core/motion/real_data_test.cpp
-  core/motion/root_motion_test.cpp
-  core/motion/segmentation_test.cpp
-  core/motion/motion_graph_test.cpp
-  core/motion/corruption_test.cpp
-  core/motion/starter_library_test.cpp
-  core/motion/clip_warp_test.cpp
-  core/motion/two_bone_ik_test.cpp
-  core/motion/transition_test.cpp
-  core/motion/foot_cleanup_test.cpp
-  core/motion/clip_path_test.cpp
-  core/motion/mirror_test.cpp
+  core/motion/io/bvh_check_test.cpp
+  core/motion/io/motion_import_test.cpp
+  core/motion/io/normalize_test.cpp
+  core/motion/io/real_data_test.cpp
+  core/motion/base/root_motion_test.cpp
+  core/motion/graph/segmentation_test.cpp
+  core/motion/graph/motion_graph_test.cpp
+  core/motion/io/corruption_test.cpp
+  core/motion/generator/starter_library_test.cpp
+  core/motion/playback/clip_warp_test.cpp
+  core/motion/base/two_bone_ik_test.cpp
+  core/motion/playback/transition_test.cpp
+  core/motion/playback/foot_cleanup_test.cpp
+  core/motion/playback/clip_path_test.cpp
+  core/motion/base/mirror_test.cpp
 )
 target_link_libraries(styleirl_motion_tests PRIVATE styleirl_core styleirl_catch_main assimp::assimp)
 target_compile_definitions(styleirl_motion_tests PRIVATE
@@ -97,7 +97,7 @@ styleirl_warnings(styleirl_motion_tests)
 catch_discover_tests(styleirl_motion_tests TEST_PREFIX "core: " PROPERTIES LABELS core
                      SKIP_REGULAR_EXPRESSION "SKIPPED: the real motion-capture data")
 # The `motion` commands, run in-process.
-add_executable(styleirl_motion_cli_tests core/motion/motion_cli_test.cpp)
+add_executable(styleirl_motion_cli_tests cli/motion_cli_test.cpp)
 target_link_libraries(styleirl_motion_cli_tests PRIVATE styleirl_cli styleirl_catch_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(styleirl_motion_cli_tests PRIVATE
@@ -115,3 +115,9 @@ add_test(NAME "style: sources match .clang-format"
                  "${STYLEIRL_CLANG_FORMAT}")
 set_tests_properties("style: sources match .clang-format" PROPERTIES LABELS style
                      PASS_REGULAR_EXPRESSION "^format check: [0-9]+ files match")
+
+# Layers: no core module includes a module its target does not link; core/ has no Qt or GL.
+add_test(NAME "style: includes keep the layers"
+         COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/style/layering_check.sh" "${PROJECT_SOURCE_DIR}")
+set_tests_properties("style: includes keep the layers" PROPERTIES LABELS style
+                     PASS_REGULAR_EXPRESSION "^layering check: [0-9]+ files keep their layers")

@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "core/solve/optimal_policy.h"
+#include "core/solve/rollout.h"
 
 namespace styleirl::cli {
 

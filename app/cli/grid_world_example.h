@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/mdp/grid_world.h"
+#include "core/mdp/trajectory.h"
 
 namespace styleirl::cli {
 

@@ -10,9 +10,9 @@
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/options.h"
-#include "core/motion/bvh_writer.h"
-#include "core/motion/motion_library.h"
-#include "core/motion/starter_library.h"
+#include "core/motion/generator/starter_library.h"
+#include "core/motion/graph/motion_library.h"
+#include "core/motion/io/bvh_writer.h"
 
 namespace styleirl::cli {
 

@@ -6,8 +6,8 @@
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/motion_options.h"
-#include "core/motion/motion_library.h"
-#include "core/motion/root_motion.h"
+#include "core/motion/base/root_motion.h"
+#include "core/motion/graph/motion_library.h"
 
 namespace styleirl::cli {
 

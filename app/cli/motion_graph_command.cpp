@@ -9,7 +9,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/motion_options.h"
-#include "core/motion/motion_library.h"
+#include "core/motion/graph/motion_library.h"
 
 namespace styleirl::cli {
 

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "app/cli/options.h"
-#include "core/motion/motion_import.h"
-#include "core/motion/motion_library.h"
-#include "core/motion/normalize.h"
+#include "core/motion/graph/motion_library.h"
+#include "core/motion/io/motion_import.h"
+#include "core/motion/io/normalize.h"
 #include "core/util/result.h"
 
 namespace styleirl::cli {

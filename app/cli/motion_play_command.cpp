@@ -10,9 +10,9 @@
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/motion_options.h"
-#include "core/motion/bvh_writer.h"
-#include "core/motion/clip_path.h"
-#include "core/motion/motion_library.h"
+#include "core/motion/graph/motion_library.h"
+#include "core/motion/io/bvh_writer.h"
+#include "core/motion/playback/clip_path.h"
 
 namespace styleirl::cli {
 

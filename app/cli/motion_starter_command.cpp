@@ -7,7 +7,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/options.h"
-#include "core/motion/starter_library.h"
+#include "core/motion/generator/starter_library.h"
 
 namespace styleirl::cli {
 

@@ -82,14 +82,4 @@ char grid_action_symbol(const GridWorld& world, StateId s, int action) {
   return '?';
 }
 
-Trajectory record_policy(const Mdp& mdp, const Policy& policy, StateId start, int steps) {
-  Trajectory t;
-  StateId s = start;
-  for (int i = 0; i < steps; ++i) {
-    t.steps.push_back({s, policy[s]});
-    s = mdp.next(mdp.first_edge(s) + static_cast<EdgeId>(policy[s]));
-  }
-  return t;
-}
-
 }  // namespace styleirl

@@ -13,8 +13,6 @@
 #include <vector>
 
 #include "core/mdp/mdp.h"
-#include "core/mdp/trajectory.h"
-#include "core/solve/policy.h"
 #include "core/util/result.h"
 
 namespace styleirl {
@@ -39,8 +37,5 @@ Result<std::vector<std::string>> read_grid_map(const std::string& path);
 // The direction character of action a in state s: 'o' stay, '^' north, '>' east, 'v' south,
 // '<' west.
 char grid_action_symbol(const GridWorld& world, StateId s, int action);
-
-// Follows a policy from `start` for `steps` steps and records it.
-Trajectory record_policy(const Mdp& mdp, const Policy& policy, StateId start, int steps);
 
 }  // namespace styleirl

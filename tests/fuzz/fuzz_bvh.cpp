@@ -13,8 +13,8 @@
 #include <string>
 #include <string_view>
 
-#include "core/motion/bvh_check.h"
-#include "core/motion/motion_import.h"
+#include "core/motion/io/bvh_check.h"
+#include "core/motion/io/motion_import.h"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "core/motion/clip.h"
+#include "core/motion/base/clip.h"
 #include "tests/core/mdp/temp_dir.h"
 
 namespace styleirl::testing {

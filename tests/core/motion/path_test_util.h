@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <vector>
 
-#include "core/motion/clip_path.h"
-#include "core/motion/forward_kinematics.h"
-#include "core/motion/motion_library.h"
+#include "core/motion/base/forward_kinematics.h"
+#include "core/motion/graph/motion_library.h"
+#include "core/motion/playback/clip_path.h"
 
 namespace styleirl::testing {
 

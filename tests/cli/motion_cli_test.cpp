@@ -1,0 +1,243 @@
+// `styleirl motion info` and `styleirl motion graph`, run in-process: their JSON, their
+// errors, and their options.
+
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/cli/cli.h"
+#include "core/motion/io/bvh_writer.h"
+#include "tests/core/motion/motion_test_util.h"
+
+using nlohmann::json;
+using namespace styleirl;
+
+namespace {
+
+struct Run {
+  int code;
+  std::string out, err;
+};
+
+Run run(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = cli::run(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::vector<json> lines(const std::string& text) {
+  std::vector<json> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(json::parse(line));
+  return out;
+}
+
+// A 2 s walk of the test biped along +Z at 1 m/s, written in centimetres.
+std::string write_walk(const testing::TempDir& dir, const std::string& name, double speed = 1) {
+  Motion m = testing::make_biped(61, 30);
+  for (Eigen::Vector3d& o : m.skeleton.offsets) o *= 100;
+  for (int f = 0; f < m.num_frames; ++f)
+    m.root_translations[f] = Eigen::Vector3d(0, 90, 100 * speed * f / 30.0);
+  const std::string path = dir.file(name);
+  REQUIRE(save_bvh(m, path).ok());
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("motion info prints one JSON line per file", "[cli][motion]") {
+  testing::TempDir dir;
+  const std::string walk = write_walk(dir, "walk.bvh");
+  Run r = run({"motion", "info", walk, dir.file("missing.bvh")});
+  CHECK(r.code == 1);
+  CHECK(r.err == "styleirl motion info: 1 of 2 files could not be used (see their \"error\")\n");
+  const std::vector<json> j = lines(r.out);
+  REQUIRE(j.size() == 2);
+  CHECK(j[0]["file"] == walk);
+  CHECK(j[0]["joints"] == 19);
+  CHECK(j[0]["end_sites"] == 5);
+  CHECK(j[0]["frames"] == 61);
+  CHECK(j[0]["fps"] == 30);
+  CHECK(j[0]["seconds"].get<double>() == Approx(2));
+  CHECK(j[0]["units"] == "cm");
+  CHECK(j[0]["units_detected"] == true);
+  CHECK(j[0]["scale_to_metres"].get<double>() == Approx(0.01));
+  CHECK(j[0]["up"] == "+y");
+  CHECK(j[0]["root_travel_m"].get<double>() == Approx(2));
+  CHECK(j[0]["mean_speed_mps"].get<double>() == Approx(1));
+  CHECK(j[0]["warnings"].empty());
+  CHECK(j[1]["file"] == dir.file("missing.bvh"));
+  CHECK(j[1]["error"] == dir.file("missing.bvh") + ": no such file");
+  CHECK_FALSE(j[1].contains("frames"));
+}
+
+TEST_CASE("motion info takes the units and the up axis when stated", "[cli][motion]") {
+  testing::TempDir dir;
+  const std::string walk = write_walk(dir, "walk.bvh");
+  Run r = run({"motion", "info", "--units", "m", walk});
+  REQUIRE(r.code == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["units"] == "m");
+  CHECK(j["units_detected"] == false);
+  CHECK(j["root_travel_m"].get<double>() == Approx(200));
+  CHECK(run({"motion", "info", walk, "--up", "+z"}).code == 0);
+  Run bad = run({"motion", "info", walk, "--units", "furlong"});
+  CHECK(bad.code == 1);
+  CHECK(bad.err == "styleirl motion info: --units must be m, cm, mm, cmu or in, got 'furlong'\n");
+  CHECK(run({"motion", "info", walk, "--up", "y"}).code == 1);
+  CHECK(run({"motion", "info", walk, "--units"}).err ==
+        "styleirl motion info: option --units needs a value\n");
+  CHECK(run({"motion", "info"}).err == "styleirl motion info: name at least one motion file\n");
+  CHECK(run({"motion", "info", "--help"}).code == 0);
+}
+
+TEST_CASE("motion graph summarizes clips, edges and components; --out has them all",
+          "[cli][motion]") {
+  testing::TempDir dir;
+  for (const std::string name : {"a.bvh", "b.bvh", "c.bvh"}) write_walk(dir, name);
+  dir.write("notes.txt", "not motion");  // ignored in a directory
+  const std::string out = dir.file("graph.json");
+  Run r = run({"motion", "graph", dir.path().string(), "--out", out, "--no-segment"});
+  REQUIRE(r.code == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["files"] == 3);
+  CHECK(j["takes"] == 3);
+  CHECK(j["skeletons"] == 1);
+  CHECK(j["clips"] == 3);  // --no-segment: one clip per file
+  // Three copies of one steady walk: every clip's end matches every clip's start, itself included.
+  CHECK(j["edges"].get<int>() == 9);
+  CHECK(j["components"].get<int>() == 1);
+  CHECK(j["largest_component"].get<int>() == 3);
+  CHECK(j["seconds"].get<double>() >= 0);
+  CHECK(j["errors"].empty());
+  const json full = json::parse(testing::read_file(out));
+  REQUIRE(full["clip_list"].size() == 3);
+  CHECK(full["edge_list"].size() == j["edges"].get<size_t>());
+  // (The biped glides on its feet without stepping, so its tag is no walk.)
+  CHECK(full["clip_list"][0]["label"].is_string());
+  CHECK(full["clip_list"][0]["dz"].get<double>() == Approx(2));
+
+  Run missing = run({"motion", "graph", dir.file("nowhere")});
+  CHECK(missing.code == 1);
+  CHECK(missing.err ==
+        "styleirl motion graph: " + dir.file("nowhere") + ": no such file or directory\n");
+  testing::TempDir empty;
+  CHECK(run({"motion", "graph", empty.path().string()}).err ==
+        "styleirl motion graph: no motion files (.bvh, .fbx, .gltf, .glb) found\n");
+  CHECK(run({"motion", "graph", dir.path().string(), "--threshold", "-1"}).code == 1);
+}
+
+TEST_CASE("motion info and graph on the real cmu_daz set", "[cli][motion][mocap]") {
+  STYLEIRL_REQUIRE_MOCAP();
+  Run info = run({"motion", "info", testing::mocap("cmu_daz/16_15.bvh")});
+  REQUIRE(info.code == 0);
+  const json j = json::parse(info.out);
+  CHECK(j["joints"] == 43);
+  CHECK(j["units"] == "cm");
+  CHECK(j["root_travel_m"].get<double>() == Approx(4.23).margin(0.1));
+  CHECK(j["mean_speed_mps"].get<double>() == Approx(1.1).margin(0.1));
+  Run graph = run({"motion", "graph", testing::mocap("cmu_daz")});
+  REQUIRE(graph.code == 0);
+  const json g = json::parse(graph.out);
+  CHECK(g["takes"] == 9);
+  CHECK(g["clips"].get<int>() > 40);
+  CHECK(g["largest_component"].get<int>() > 10);
+}
+
+TEST_CASE("motion starter writes the library; motion bench times a generated set",
+          "[cli][motion]") {
+  testing::TempDir dir;
+  Run starter = run({"motion", "starter", "--out", dir.path().string()});
+  REQUIRE(starter.code == 0);
+  const json s = json::parse(starter.out);
+  CHECK(s["clips"].get<int>() >= 40);
+  CHECK(s["stale"].empty());
+  CHECK(testing::read_file(dir.file("walk.bvh")) ==
+        testing::read_file(STYLEIRL_SOURCE_DIR "/assets/motions/walk.bvh"));
+  Run bench = run({"motion", "bench", "--clips", "12", "--fps", "30"});
+  REQUIRE(bench.code == 0);
+  const json b = json::parse(bench.out);
+  CHECK(b["files"] == 12);
+  CHECK(b["clips"].get<int>() >= 12);
+  CHECK(b["seconds"].get<double>() > 0);
+  CHECK(run({"motion", "bench", "--clips", "0"}).code == 1);
+}
+
+TEST_CASE("motion play writes a path of clips as one BVH take, its feet planted", "[cli][motion]") {
+  testing::TempDir dir;
+  const std::string m = STYLEIRL_SOURCE_DIR "/assets/motions/";
+  const std::vector<std::string> files = {m + "stand_idle.bvh", m + "walk_start.bvh",
+                                          m + "walk.bvh"};
+  auto play = [&](std::vector<std::string> options) {
+    std::vector<std::string> args = {"motion", "play"};
+    args.insert(args.end(), files.begin(), files.end());
+    args.insert(args.end(), options.begin(), options.end());
+    return run(args);
+  };
+  // Clips 0-1 stand, 2-3 start walking, 4-5 walk (motion graph's clip_list ids); 5 -> 2 is not
+  // an edge.
+  const std::string out = dir.file("take.bvh");
+  Run r = play({"--path", "0,1,2,3,4,5,2", "--out", out});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["out"] == out);
+  CHECK(j["clips"] == 7);
+  CHECK(j["frames"] == 30 + 30 + 16 + 16 + 16 + 16 + 16 + 1);
+  CHECK(j["seconds"].get<double>() == Approx(140 / 30.0));
+  REQUIRE(j["transitions"].size() == 6);
+  CHECK(j["transitions"][1]["edge"] == true);
+  CHECK(j["transitions"][1]["blend_frames"] == 6);
+  CHECK(j["transitions"][5]["edge"] == false);
+  CHECK(j["transitions"][5]["cost"].is_null());
+  CHECK(j["foot_slide_before_m"].get<double>() > 0.01);
+  CHECK(j["foot_slide_after_m"].get<double>() < 0.001);
+  CHECK(j["cleaned"] == true);
+  // The take reads back with every frame.
+  Run info = run({"motion", "info", out});
+  REQUIRE(info.code == 0);
+  CHECK(json::parse(info.out)["frames"] == 141);
+  // Without the cleanup the feet slide as before.
+  Run raw = play({"--path", "0,1,2,3,4,5,2", "--no-cleanup"});
+  REQUIRE(raw.code == 0);
+  const json k = json::parse(raw.out);
+  CHECK(k["out"].is_null());
+  CHECK(k["foot_slide_after_m"] == j["foot_slide_before_m"]);
+}
+
+TEST_CASE("motion play refuses bad paths and options with one line", "[cli][motion]") {
+  const std::string walk = STYLEIRL_SOURCE_DIR "/assets/motions/walk.bvh";
+  auto err = [&](std::vector<std::string> options) {
+    std::vector<std::string> args = {"motion", "play", walk};
+    args.insert(args.end(), options.begin(), options.end());
+    const Run r = run(args);
+    CHECK(r.code != 0);
+    return r.err;
+  };
+  CHECK(err({}).find("--path") != std::string::npos);
+  CHECK(err({"--path", "0,x"}) ==
+        "styleirl motion play: --path: \"x\" is not a clip id (a whole number, 0 or more)\n");
+  CHECK(err({"--path", "0,-1"}).find("\"-1\" is not a clip id") != std::string::npos);
+  CHECK(err({"--path", "0,9"}) ==
+        "styleirl motion play: --path: clip 9 does not exist; there are 2 clips (0-1)\n");
+  CHECK(err({"--path", "0,1", "--blend", "-0.2"}) ==
+        "styleirl motion play: the transition blend time must be 0 s or more, not -0.200000\n");
+  CHECK(err({"--path", "0", "--out", "/nonexistent/dir/take.bvh"}).find("/nonexistent/dir") !=
+        std::string::npos);
+  CHECK(run({"motion", "play", "--path", "0"}).err ==
+        "styleirl motion play: name at least one motion file or directory\n");
+}
+
+TEST_CASE("motion graph --mirror adds every take mirrored", "[cli][motion][mirror]") {
+  const std::string starter = std::string(STYLEIRL_SOURCE_DIR) + "/assets/motions";
+  Run plain = run({"motion", "graph", starter});
+  Run mirrored = run({"motion", "graph", starter, "--mirror"});
+  REQUIRE(plain.code == 0);
+  REQUIRE(mirrored.code == 0);
+  const json a = json::parse(plain.out), b = json::parse(mirrored.out);
+  CHECK(b["files"] == a["files"]);
+  CHECK(b["takes"].get<int>() == 2 * a["takes"].get<int>());
+  CHECK(b["clips"].get<int>() == 2 * a["clips"].get<int>());
+  CHECK(b["largest_component"].get<int>() >= 2 * a["largest_component"].get<int>());
+}
