@@ -16,6 +16,7 @@ function(styleirl_core_module name)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   styleirl_warnings(${name})
+  set_property(GLOBAL APPEND PROPERTY STYLEIRL_CORE_MODULES ${name})
 endfunction()
 
 styleirl_core_module(styleirl_util

@@ -8,7 +8,10 @@ endif()
 
 # libFuzzer steers by coverage, so the library under test needs the coverage instrumentation
 # too, not only the fuzz targets (it does not change what the library does).
-target_compile_options(styleirl_core PRIVATE -fsanitize=fuzzer-no-link)
+get_property(core_modules GLOBAL PROPERTY STYLEIRL_CORE_MODULES)
+foreach(module IN LISTS core_modules)
+  target_compile_options(${module} PRIVATE -fsanitize=fuzzer-no-link)
+endforeach()
 
 # styleirl_fuzz_target(name corpus): tests/fuzz/<name>.cpp, seeded from corpus/<corpus>/ with
 # the dictionary <corpus>.dict, and LeakSanitizer suppressions from <corpus>.supp if there is one.
