@@ -9,6 +9,7 @@ target_link_libraries(styleirl_catch_main PUBLIC Catch2::Catch2)
 add_executable(styleirl_core_tests
   core/mdp/mdp_builder_test.cpp
   core/mdp/mdp_json_test.cpp
+  core/mdp/mdp_binary_test.cpp
   core/mdp/demonstrations_json_test.cpp
   core/mdp/loader_corruption_test.cpp
   core/solve/optimal_policy_test.cpp
@@ -46,7 +47,7 @@ styleirl_warnings(styleirl_learn_cli_tests)
 catch_discover_tests(styleirl_learn_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS cli)
 
 # styleirl_cli_tests: the command-line tool, run in-process.
-add_executable(styleirl_cli_tests cli/cli_test.cpp)
+add_executable(styleirl_cli_tests cli/cli_test.cpp cli/convert_test.cpp)
 target_link_libraries(styleirl_cli_tests PRIVATE styleirl_cli styleirl_catch_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(styleirl_cli_tests PRIVATE STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

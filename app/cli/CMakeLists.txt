@@ -7,6 +7,8 @@ add_library(styleirl_cli STATIC
   solve_command.cpp
   blend_command.cpp
   mu_command.cpp
+  convert_command.cpp
+  bench_load_command.cpp
   bench_solve_command.cpp
   random_mdp_options.cpp
   demo_command.cpp

@@ -7,7 +7,7 @@
 #include "app/cli/json_output.h"
 #include "app/cli/options.h"
 #include "core/learn/blend.h"
-#include "core/mdp/mdp_json.h"
+#include "core/mdp/mdp_binary.h"
 #include "core/solve/feature_expectations.h"
 
 namespace styleirl::cli {
@@ -37,7 +37,7 @@ Status run_blend(const std::vector<std::string>& args, std::ostream& out) {
   Result<std::vector<double>> w = blend_weights(styles, mix);
   if (!w) return Error{w.error()};
 
-  Result<Mdp> mdp = load_mdp_json(*mdp_path);
+  Result<Mdp> mdp = load_mdp(*mdp_path);
   if (!mdp) return Error{mdp.error()};
   Result<Solution> sol = solve_blend(*mdp, styles, mix);
   if (!sol) return Error{sol.error()};

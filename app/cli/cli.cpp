@@ -36,10 +36,18 @@ const std::vector<Command>& commands() {
        "blend --mdp FILE --style W1,... --style W1,... [...] [--mix C1,C2,...]",
        "solve a blend of learned styles (Figure 1f): {\"weights\", \"mu\", \"policy\", ...}",
        run_blend},
+      {{"convert"},
+       "convert --mdp FILE --out FILE [--to binary|json]",
+       "rewrite an MDP in the binary format (loads in a fraction of the JSON's time) or as JSON",
+       run_convert},
       {{"bench", "solve"},
        "bench solve --states N --actions A --features K [--seed S] [--gamma G]",
        "cold solve, warm re-solve, memory bound and peak memory on a random MDP (one JSON line)",
        run_bench_solve},
+      {{"bench", "load"},
+       "bench load --states N --actions A --features K [--seed S] [--dir DIR]",
+       "load time of a random MDP as JSON and as binary, against its cold solve (one JSON line)",
+       run_bench_load},
       // Learners.
       {{"learn"},
        "learn --mdp FILE --demos FILE [--mdp FILE --demos FILE ...] "

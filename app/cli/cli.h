@@ -20,6 +20,8 @@ Status run_bench_solve(const std::vector<std::string>& args, std::ostream& out);
 Status run_demo(const std::vector<std::string>& args, std::ostream& out);
 Status run_example(const std::vector<std::string>& args, std::ostream& out);
 Status run_blend(const std::vector<std::string>& args, std::ostream& out);
+Status run_bench_load(const std::vector<std::string>& args, std::ostream& out);
+Status run_convert(const std::vector<std::string>& args, std::ostream& out);
 Status run_motion_info(const std::vector<std::string>& args, std::ostream& out);
 Status run_motion_graph(const std::vector<std::string>& args, std::ostream& out);
 Status run_motion_starter(const std::vector<std::string>& args, std::ostream& out);

@@ -11,7 +11,7 @@
 #include "app/cli/options.h"
 #include "core/learn/make_learner.h"
 #include "core/mdp/demonstrations_json.h"
-#include "core/mdp/mdp_json.h"
+#include "core/mdp/mdp_binary.h"
 #include "core/solve/feature_expectations.h"
 #include "core/solve/optimal_policy.h"
 
@@ -26,7 +26,7 @@ Status run_demo(const std::vector<std::string>& args, std::ostream& out) {
   const std::string mdp_path = dir + "/examples/gridworld.mdp.json";
   const std::string demos_path = dir + "/examples/gridworld.demos.json";
 
-  Result<Mdp> mdp = load_mdp_json(mdp_path);
+  Result<Mdp> mdp = load_mdp(mdp_path);
   if (!mdp) return Error{mdp.error()};
   Result<Demonstrations> demos = load_demonstrations_json(demos_path);
   if (!demos) return Error{demos.error()};

@@ -2,7 +2,7 @@
 #include "app/cli/json_output.h"
 #include "app/cli/options.h"
 #include "core/mdp/demonstrations_json.h"
-#include "core/mdp/mdp_json.h"
+#include "core/mdp/mdp_binary.h"
 #include "core/solve/feature_expectations.h"
 #include "core/solve/optimal_policy.h"
 
@@ -18,7 +18,7 @@ Status run_mu(const std::vector<std::string>& args, std::ostream& out) {
   if (o->has("weights") == o->has("demos")) {
     return Error{"give exactly one of --weights (a policy's mu) and --demos (the examples' mu)"};
   }
-  Result<Mdp> mdp = load_mdp_json(*mdp_path);
+  Result<Mdp> mdp = load_mdp(*mdp_path);
   if (!mdp) return Error{mdp.error()};
 
   std::vector<double> mu;

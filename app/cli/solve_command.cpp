@@ -3,7 +3,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/options.h"
-#include "core/mdp/mdp_json.h"
+#include "core/mdp/mdp_binary.h"
 #include "core/solve/optimal_policy.h"
 
 namespace styleirl::cli {
@@ -44,7 +44,7 @@ Status run_solve(const std::vector<std::string>& args, std::ostream& out) {
   Result<std::optional<std::string>> out_path = o->single("out");
   if (!out_path) return Error{out_path.error()};
 
-  Result<Mdp> mdp = load_mdp_json(*mdp_path);
+  Result<Mdp> mdp = load_mdp(*mdp_path);
   if (!mdp) return Error{mdp.error()};
   Result<Solution> sol = solve(*mdp, *w, *params);
   if (!sol) return Error{"--weights: " + sol.error()};

@@ -1,7 +1,7 @@
 #include "core/learn/problem_files.h"
 
 #include "core/mdp/demonstrations_json.h"
-#include "core/mdp/mdp_json.h"
+#include "core/mdp/mdp_binary.h"
 
 namespace styleirl {
 
@@ -10,7 +10,7 @@ Result<ProblemFiles> load_problem_files(
   if (mdp_and_demos.empty()) return Error{"no examples: give at least one MDP and demonstrations"};
   ProblemFiles files;
   for (const auto& [mdp_path, demos_path] : mdp_and_demos) {
-    Result<Mdp> mdp = load_mdp_json(mdp_path);
+    Result<Mdp> mdp = load_mdp(mdp_path);
     if (!mdp) return Error{mdp.error()};
     Result<Demonstrations> demos = load_demonstrations_json(demos_path);
     if (!demos) return Error{demos.error()};

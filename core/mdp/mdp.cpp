@@ -56,6 +56,37 @@ void MdpBuilder::add_action(int64_t next, std::span<const float> phi) {
   std::copy(phi.begin(), phi.end(), out.begin());
 }
 
+void MdpBuilder::adopt_arrays(LargeVector<uint64_t> offsets, LargeVector<StateId> next,
+                              LargeVector<float> phi) {
+  offsets_ = std::move(offsets);
+  next_ = std::move(next);
+  phi_ = std::move(phi);
+}
+
+namespace {
+
+// The shape checks that states added one by one satisfy by construction; adopted arrays may not.
+Status check_array_shapes(const LargeVector<uint64_t>& offsets, size_t edges, size_t floats,
+                          size_t k) {
+  if (offsets.empty() || offsets.front() != 0) return Error{"the row offsets do not start at 0"};
+  if (offsets.back() != edges) {
+    return Error{"the row offsets end at " + std::to_string(offsets.back()) + ", but there are " +
+                 std::to_string(edges) + " actions"};
+  }
+  if (floats != edges * k) {
+    return Error{"there are " + std::to_string(floats) + " feature values, expected " +
+                 std::to_string(edges * k) + " (actions x features)"};
+  }
+  for (size_t s = 0; s + 1 < offsets.size(); ++s) {
+    if (offsets[s + 1] < offsets[s]) {
+      return Error{"the row offsets decrease at state " + std::to_string(s)};
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
 Result<Mdp> MdpBuilder::build() {
   // Leave the builder empty whatever happens.
   LargeVector<uint64_t> offsets = std::move(offsets_);
@@ -74,6 +105,9 @@ Result<Mdp> MdpBuilder::build() {
   const int64_t n = static_cast<int64_t>(offsets.size()) - 1;
   const size_t k = names.size();
   if (!first_error.empty()) return Error{first_error};
+  if (Status shape = check_array_shapes(offsets, next.size(), phi.size(), k); !shape) {
+    return Error{shape.error()};
+  }
   if (k == 0) return Error{"the MDP has no features (feature_names is empty)"};
   if (k > 4096)
     return Error{"the MDP has " + std::to_string(k) + " features; at most 4096 are supported"};

@@ -86,6 +86,13 @@ class MdpBuilder {
   // As add_action, but the caller writes the K features into the returned span.
   std::span<float> add_action(int64_t next);
 
+  // Replaces every state and action added so far with whole arrays, as a reader of a binary
+  // file has them: row offsets (N+1, starting at 0), next states (E), features (E x K,
+  // edge-major). build() validates them as it validates states added one by one, and also
+  // that the offsets start at 0, never decrease, and end at E, and that phi has E x K floats.
+  void adopt_arrays(LargeVector<uint64_t> offsets, LargeVector<StateId> next,
+                    LargeVector<float> phi);
+
   int num_features() const { return static_cast<int>(names_.size()); }
   int64_t num_states() const { return static_cast<int64_t>(offsets_.size()) - 1; }
 
