@@ -14,6 +14,7 @@ add_library(styleirl_core STATIC
   solve/policy_evaluation.cpp
   solve/incremental_evaluation.cpp
   solve/optimal_policy.cpp
+  solve/lexicographic_ties.cpp
   solve/feature_expectations.cpp
   learn/min_norm_point.cpp
   learn/affine_frame.cpp

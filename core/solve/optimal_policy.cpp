@@ -57,28 +57,6 @@ std::vector<int> priority_order(const SolveParams& params, int k) {
   return order;
 }
 
-// True when Phi(a) is lexicographically larger than Phi(b) in the given feature order.
-bool preferred(std::span<const float> a, std::span<const float> b, const std::vector<int>& order) {
-  for (int f : order) {
-    if (a[f] != b[f]) return a[f] > b[f];
-  }
-  return false;
-}
-
-// The tie-breaking rule at one state, given the best Q there: among the edges in [first, last)
-// whose Q is within tol of best, the largest Phi in priority order, then the lowest index.
-template <typename Value>
-uint64_t tie_pick(const Mdp& mdp, const double* r, Value value, uint64_t first, uint64_t last,
-                  double best, double tol, const std::vector<int>& priority) {
-  const double gamma = mdp.gamma();
-  uint64_t pick = last;
-  for (uint64_t edge = first; edge < last; ++edge) {
-    if (r[edge] + gamma * value(mdp.next(edge)) < best - tol) continue;
-    if (pick == last || preferred(mdp.phi(edge), mdp.phi(pick), priority)) pick = edge;
-  }
-  return pick;
-}
-
 // The largest float <= x (a lower bound must not round up). Branch-free: whether x rounds up
 // is a coin toss, and a mispredicted branch in a sweep throws away the reads in flight (with a
 // branch here a full sweep took 25 % longer).
@@ -116,16 +94,15 @@ struct Scan {
 // What every sweep of one solve reads and writes.
 struct SolveState {
   const Mdp& mdp;
-  const double* rewards;             // per edge
-  double tol;                        // tie tolerance (absolute)
-  const std::vector<int>& priority;  // full tie-breaking order of the features
+  const double* rewards;  // per edge
+  double tol;             // tie tolerance (absolute)
   const ValueGrowth& growth;
   double shadow_error;  // a bound on how far a Q from the float copy lies below the exact one
   double* values;
   Policy& policy;
   float* slack;
   EvaluationWorkspace& eval;
-  std::vector<TiePick>& ties;
+  std::vector<StateId>& tied;  // the sweep's states with a margin within tol (ties)
 };
 // How one sweep goes: with margins or not; checking bounds (classes, and the grown bitmap) or
 // not; reading the values' float copy (shadow) or the values only.
@@ -162,10 +139,9 @@ struct SweepCounts {
 // (Skipping only costs Gauss-Seidel some propagation; the sweep that ends iteration has
 // checked every state, by bound or by its Q-values.)
 // A processed state gets its exact margin as slack (0 when it switches, so it is processed next
-// time); when it keeps its action with a tie (margin within tol) and the tie-breaking rule picks
-// another action, the pick goes to `ties` (which holds this sweep's picks only). A skipped state
-// has no tie (its margin provably exceeds tol). So when a sweep switches nothing, the policy
-// with `ties` applied is the final one.
+// time); when it keeps its action with a tie (margin within tol), it goes to `tied` (which holds
+// this sweep's ties only). A skipped state has no tie (its margin provably exceeds tol). So
+// when a sweep switches nothing, `tied` lists every state the tie rule has to decide.
 //
 // The sweep also fills the evaluation's nodes (chosen reward and successor), which saves
 // evaluate_gathered a pass, and leaves in each processed node's indegree field the float bits of
@@ -207,10 +183,9 @@ SweepCounts improve(const SolveState& solve, const SweepPlan& plan) {
   double* v = solve.values;
   const double tol = solve.tol;
   Policy& policy = solve.policy;
-  const std::vector<int>& priority = solve.priority;
   const ValueGrowth& growth = solve.growth;
   float* slack = solve.slack;
-  std::vector<TiePick>& ties = solve.ties;
+  std::vector<StateId>& ties = solve.tied;
   const bool margins = plan.margins;
   const uint8_t* classes = plan.classes;
   const uint64_t* grown_bits = plan.grown_bits;
@@ -258,30 +233,19 @@ SweepCounts improve(const SolveState& solve, const SweepPlan& plan) {
       return skip;
     };
     int64_t local = 0, count = 0;
-    std::vector<TiePick> local_ties;
+    std::vector<StateId> local_ties;
     auto value = [v](StateId s) {
       return std::atomic_ref<double>(v[s]).load(std::memory_order_relaxed);
     };
-    // Ties are rare, and picking among them reads the state's Q-values and features again.
-    // They are listed while a block of states is processed and picked after the block: a call
-    // inside the loop over states, even one never taken, made the compiler keep the loop's
-    // pointers in memory, and the sweep 20 % slower. The pick sees the values of at most a
-    // block later; only the last sweep's picks count, and in it values change by rounding only.
+    // Ties are rare. They are listed while a block of states is processed and copied out after
+    // the block: a call inside the loop over states, even one never taken, made the compiler
+    // keep the loop's pointers in memory, and the sweep 20 % slower. The tie rule
+    // (lexicographic_ties.h) runs after a sweep that switches nothing, on the states listed.
     constexpr int64_t kBlock = 256;
     StateId tied[kBlock], deferred[kBlock];
     int64_t num_tied = 0, num_deferred = 0;
     auto pick_ties = [&] {
-      for (int64_t i = 0; i < num_tied; ++i) {
-        const StateId s = tied[i];
-        const uint64_t first = offsets[s], last = offsets[s + 1];
-        double best = -std::numeric_limits<double>::infinity();
-        for (uint64_t edge = first; edge < last; ++edge) {
-          best = std::max(best, r[edge] + gamma * value(next[edge]));
-        }
-        const uint64_t pick = tie_pick(mdp, r, value, first, last, best, tol, priority);
-        const uint64_t chosen = first + static_cast<uint64_t>(policy[s]);
-        if (pick != chosen) local_ties.push_back({s, static_cast<int32_t>(pick - first)});
-      }
+      local_ties.insert(local_ties.end(), tied, tied + num_tied);
       num_tied = 0;
     };
     // The Q-values of one state, with `read` giving a successor's value. Captures by value
@@ -528,6 +492,9 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   solution.bitmap_sweeps = 0;
   solution.sweeps_without_margins = 0;
   solution.tie_rounds = 0;
+  solution.tie_solves = 0;
+  solution.tie_evaluations = 0;
+  solution.tie_seconds = 0.0;
 
   auto t = Clock::now();
   ws.prepare(mdp);
@@ -538,11 +505,6 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   const double* r = ws.edge_rewards.data();
   solution.reward_seconds = since(t);
 
-  auto evaluate = [&] {
-    const auto te = Clock::now();
-    evaluate_policy(mdp, ws.edge_rewards, solution.policy, solution.values, ws.evaluation);
-    solution.evaluation_seconds += since(te);
-  };
   {
     const auto te = Clock::now();
     evaluate_refilled(mdp.gamma(), solution.values, ws.evaluation, same_graph);
@@ -590,15 +552,17 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   const SolveState state{mdp,
                          r,
                          tol,
-                         priority,
                          growth,
                          shadow_error,
                          solution.values.data(),
                          solution.policy,
                          ws.slack.data(),
                          ws.evaluation,
-                         ws.ties};
+                         ws.tied};
   double largest_growth = INFINITY;
+  // Since the tie rule's last answer, only its picks changed the policy.
+  bool only_picks_since = false;
+  solution.tied_states = 0;
   int64_t switched = n;
   int iterations = 0;
   while (true) {
@@ -640,21 +604,33 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
         assert(!classified);
         continue;
       }
-      if (ws.ties.empty() || solution.tie_rounds == kMaxTieRounds) break;
-      // V is optimal up to tol. The tie-breaking picks may take actions up to tol below the
-      // best, which moves values by up to tol / (1 - gamma) and can turn a near-tie elsewhere
-      // into a switch, or change what the rule picks there: they are applied like switches,
-      // and iteration goes on until a sweep agrees with them.
+      if (ws.tied.empty() || solution.tie_rounds == kMaxTieRounds) break;
+      // V is optimal up to tol: the tie rule picks among the optimal actions. Its picks may
+      // take actions up to tol below the best, which moves values by up to tol / (1 - gamma)
+      // and can turn a near-tie elsewhere into a switch, or change the candidates: they are
+      // applied like switches, and iteration goes on until the rule agrees with the policy.
+      const auto tt = Clock::now();
+      const TieStats tie_stats =
+          lexicographic_picks(mdp, r, solution.values, tol, params.tie_tolerance, ws.tied,
+                              solution.policy, priority, only_picks_since, ws.tie, ws.picks);
+      solution.tied_states = tie_stats.tied;
+      solution.tie_solves += tie_stats.features_used;
+      solution.tie_evaluations += tie_stats.evaluations;
+      solution.tie_seconds += since(tt);
+      solution.improvement_seconds += since(tt);
+      if (ws.picks.empty()) break;
       ++solution.tie_rounds;
-      for (const TiePick& tie : ws.ties) {
+      for (const TiePick& tie : ws.picks) {
         const uint64_t edge = mdp.first_edge(tie.state) + static_cast<uint64_t>(tie.action);
         solution.policy[tie.state] = tie.action;
         ws.evaluation.nodes[tie.state].take(r[edge], mdp.next(edge));
         ws.slack[tie.state] = 0.0f;
         if (check) ws.evaluation.marks[tie.state] = 1;
       }
-      switched = static_cast<int64_t>(ws.ties.size());
-      ws.ties.clear();
+      switched = static_cast<int64_t>(ws.picks.size());
+      only_picks_since = true;
+    } else {
+      only_picks_since = false;
     }
     const auto te = Clock::now();
     // Growth classes only for a sweep that will check them.
@@ -680,13 +656,6 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
     if (few_grew) mark_grown(ws.growth_classes, ws.grown_bits);
     solution.evaluation_seconds += since(te);
   }
-  // V is optimal: the last sweep's tie-breaking picks (none, unless kMaxTieRounds were
-  // reached) complete the policy.
-  t = Clock::now();
-  const int64_t retied = static_cast<int64_t>(ws.ties.size());
-  for (const TiePick& tie : ws.ties) solution.policy[tie.state] = tie.action;
-  solution.improvement_seconds += since(t);
-  if (retied > 0) evaluate();
   solution.weights.assign(w.begin(), w.end());
   solution.iterations = iterations;
   solution.seconds = since(t0);

@@ -10,10 +10,15 @@
 // Sweeps skip the states whose margin provably outlasts their successors' value growth
 // (value_growth.h; docs/solver.md), which leaves most of a late or warm sweep unread.
 //
-// Tie-breaking. Let tol = tie_tolerance * max_e |w . Phi(e)| / (1 - gamma) (a bound on |V|).
-// Among the actions whose Q(s, a) >= max_a' Q(s, a') - tol, the chosen one has the
-// lexicographically largest Phi(s, a) taken in feature_priority order (features not listed
-// follow in index order); if still tied, the lowest action index.
+// Tie-breaking (Lee & Popovic 2010, Sections 4.1 and 4.3). Let tol = tie_tolerance *
+// max_e |w . Phi(e)| / (1 - gamma) (a bound on |V|); the actions whose Q(s, a) >= max_a' Q(s, a')
+// - tol are optimal. Among the policies that take only optimal actions, the solver returns the
+// one whose feature expectations are lexicographically largest in feature_priority order
+// (features not listed follow in index order), from every state at once; equal in every
+// feature, the lowest action index. This is a vertex of the hull of the optimal policies' mu,
+// never a point between two. It is computed by solves restricted to the actions optimal so
+// far, one feature as the reward each, until no state has two candidates (lexicographic_ties.h):
+// without ties they cost nothing.
 //
 // Warm start: pass the previous solution (solve_into with warm = true) and iteration begins at
 // its policy; after a small change of w few sweeps are needed. The result is the same as a cold
@@ -28,6 +33,7 @@
 #include <vector>
 
 #include "core/mdp/mdp.h"
+#include "core/solve/lexicographic_ties.h"
 #include "core/solve/policy.h"
 #include "core/solve/policy_evaluation.h"
 #include "core/util/result.h"
@@ -56,23 +62,23 @@ struct Solution {
   int incremental_evaluations = 0;   // evaluations that re-valued only what switches changed
   int bitmap_sweeps = 0;             // sweeps that first read one bit per successor: grew or not
   int sweeps_without_margins = 0;    // early sweeps that found best edges only (no slack, ties)
-  int tie_rounds = 0;                // times tie-breaking picks were applied and re-checked
+  int tie_rounds = 0;                // times tie-rule picks were applied and re-checked
+  int64_t tied_states = 0;           // states with two or more optimal actions (last round)
+  int tie_solves = 0;                // restricted solves, one feature each (tie rule)
+  int tie_evaluations = 0;           //   exact evaluations in them
+  double tie_seconds = 0.0;          //   their time (part of improvement_seconds)
   double seconds = 0.0;              // whole solve, of which:
   double reward_seconds = 0.0;       //   computing w . Phi per edge
   double evaluation_seconds = 0.0;   //   exact policy evaluations
   double improvement_seconds = 0.0;  //   improvement sweeps and tie-breaking
 };
 
-// A state whose tie-breaking pick differs from its action.
-struct TiePick {
-  StateId state;
-  int32_t action;
-};
-
 // Reusable scratch memory: keep one per MDP across re-solves so nothing is reallocated.
 struct SolveWorkspace {
   LargeVector<double> edge_rewards;
-  std::vector<TiePick> ties;            // the last sweep's tie-breaking picks (rare)
+  std::vector<StateId> tied;            // the last sweep's states with a tie (rare)
+  std::vector<TiePick> picks;           // the tie rule's picks that differ from the policy
+  TieWorkspace tie;                     // the tie rule's restricted solves (used on ties only)
   LargeVector<uint8_t> growth_classes;  // per state: how much its value grew (value_growth.h)
   LargeVector<float> slack;             // per state: a lower bound on its margin to switching
   std::vector<uint64_t> grown_bits;     // per state, one bit: its class is not "no growth"

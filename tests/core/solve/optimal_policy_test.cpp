@@ -98,64 +98,6 @@ TEST_CASE("ties are broken by the feature priority order, then the lower action 
   }
 }
 
-TEST_CASE("with many exact ties, every choice follows the tie-breaking rule", "[solve]") {
-  // Actions lead to one of two successors and have features in {0, 0.5}; feature 2 has zero
-  // weight. Actions with the same successor and features 0, 1 tie exactly but differ in feature 2.
-  const int64_t n = 300;
-  const int actions = 5;
-  SplitMix64 rng(11);
-  MdpBuilder b(3);
-  b.set_gamma(0.95);
-  for (int64_t s = 0; s < n; ++s) {
-    b.add_state();
-    for (int a = 0; a < actions; ++a) {
-      std::span<float> phi = b.add_action((s + 1 + static_cast<int64_t>(rng.below(2))) % n);
-      for (float& x : phi) x = rng.below(2) ? 0.5f : 0.0f;
-    }
-  }
-  b.add_start_state(0);
-  Result<Mdp> mdp = b.build();
-  REQUIRE(mdp.ok());
-  const RandomMdpSpec spec;  // for gamma only
-  const std::vector<double> w{1.0, 0.5, 0.0};
-  SolveParams params;
-  params.feature_priority = {2, 0, 1};
-  Result<Solution> sol = solve(*mdp, w, params);
-  REQUIRE(sol.ok());
-  std::vector<double> r(mdp->num_edges());
-  const double tol = params.tie_tolerance * compute_rewards(*mdp, w, r) / (1 - spec.gamma);
-  const int order[3] = {2, 0, 1};
-  int64_t tied_states = 0;
-  for (StateId s = 0; s < n; ++s) {
-    const EdgeId first = mdp->first_edge(s);
-    std::vector<double> q(actions);
-    double best = -1e300;
-    for (int a = 0; a < actions; ++a) {
-      q[a] = r[first + a] + spec.gamma * sol->values[mdp->next(first + a)];
-      best = std::max(best, q[a]);
-    }
-    int expected = -1, candidates = 0;
-    for (int a = 0; a < actions; ++a) {
-      if (q[a] < best - tol) continue;
-      ++candidates;
-      if (expected < 0) {
-        expected = a;
-        continue;
-      }
-      for (int f : order) {
-        const float x = mdp->phi(first + a)[f], y = mdp->phi(first + expected)[f];
-        if (x != y) {
-          if (x > y) expected = a;
-          break;
-        }
-      }
-    }
-    if (candidates > 1) ++tied_states;
-    CHECK(sol->policy[s] == expected);
-  }
-  CHECK(tied_states > 20);  // the instance really exercises ties
-}
-
 TEST_CASE("a warm re-solve gives the same policy and values as a cold solve", "[solve]") {
   for (uint64_t seed = 1; seed <= 10; ++seed) {
     const Mdp mdp = random_test_mdp(seed % 2 ? 500 : 40000, 8, 4, seed);
@@ -198,6 +140,8 @@ TEST_CASE("invalid weights and parameters are errors, not crashes", "[solve]") {
 }
 
 TEST_CASE("zero weights make every action tie, and the rule still picks one", "[solve]") {
+  // With w = 0 every policy is optimal: the rule takes the largest mu of feature 0 from every
+  // state, which is the optimum for w = (1, 0), then the largest feature 1 among those.
   RandomMdpSpec spec;
   spec.states = 50;
   spec.actions = 3;
@@ -206,15 +150,14 @@ TEST_CASE("zero weights make every action tie, and the rule still picks one", "[
   REQUIRE(mdp.ok());
   Result<Solution> sol = solve(*mdp, std::vector<double>{0.0, 0.0});
   REQUIRE(sol.ok());
+  Result<Solution> first = solve(*mdp, std::vector<double>{1.0, 0.0});
+  REQUIRE(first.ok());
+  const Eigen::VectorXd mu0 = dense_policy_values(*mdp, sol->policy, {1.0, 0.0});
   for (StateId s = 0; s < 50; ++s) {
     CHECK(sol->values[s] == 0.0);
-    const EdgeId first = mdp->first_edge(s);
-    for (int a = 0; a < 3; ++a) {
-      const auto pa = mdp->phi(first + a), pc = mdp->phi(first + sol->policy[s]);
-      // The chosen action is lexicographically largest in index order.
-      CHECK_FALSE((pa[0] > pc[0] || (pa[0] == pc[0] && pa[1] > pc[1])));
-    }
+    CHECK(mu0(s) == Approx(first->values[s]).margin(1e-9));
   }
+  CHECK(sol->tie_solves >= 1);
 }
 
 TEST_CASE("warm starts from any policy, or after a large change of w, still end optimal",

@@ -1,0 +1,63 @@
+#pragma once
+// The tie rule of the solver (internal to core/solve): among the policies optimal for w, the one
+// whose feature expectations are lexicographically largest in the priority order (Lee & Popovic
+// 2010, Sections 4.1 and 4.3: a vertex of the hull, never a point between two).
+//
+// Method. A_0(s) = the actions whose Q under w is within tol of the best. For each feature f in
+// priority order, the MDP restricted to A(s) is solved with Phi_f as the reward (policy iteration
+// that switches only the tied states), and A(s) keeps the actions within tol_f of that optimum;
+// tol_f = tie_tolerance * max |Phi_f| / (1 - gamma). A policy greedy in the restricted optimum is
+// optimal from every state at once, so the result is lexicographically largest from every start
+// state (and in any mean over start states or MDPs). The sequence stops as soon as no state has
+// two candidates; what remains tied after the last feature has equal mu in every feature, and
+// takes its lowest action index.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/mdp/mdp.h"
+#include "core/solve/policy.h"
+#include "core/solve/policy_evaluation.h"
+
+namespace styleirl {
+
+// A state whose tie-rule pick differs from its action.
+struct TiePick {
+  StateId state;
+  int32_t action;
+};
+
+// Scratch of the restricted solves (sized on first use, so a solve without ties allocates
+// nothing).
+struct TieWorkspace {
+  EvaluationWorkspace evaluation;
+  LargeVector<double> values;     // V of the restricted policy under one feature
+  Policy policy;                  // the restricted policy
+  std::vector<StateId> states;    // states with two or more candidates
+  std::vector<uint32_t> offsets;  // their candidates: cand[offsets[i], offsets[i + 1])
+  std::vector<int32_t> cand;
+  // The last call's input and answer: an identical call (same candidates and policy at the
+  // tied states, whose restricted problems are then identical) answers without solving.
+  std::vector<int32_t> last_cand;
+  std::vector<StateId> last_states;
+  std::vector<int32_t> last_actions;  // the policy at last_states after the last answer
+};
+
+struct TieStats {
+  int features_used = 0;  // restricted solves (one per feature until no state is tied)
+  int evaluations = 0;    // exact evaluations in them
+  int64_t tied = 0;       // states with two or more optimal actions
+};
+
+// Picks for the states listed in `tied` (each state's margin under w within tol; others cannot
+// be tied), given values optimal for the edge rewards r (w . Phi) and the optimal policy.
+// `order` is the full priority order of the features. Writes the picks that differ from policy.
+// may_reuse: the policy differs from the one the last call answered only by that call's picks,
+// so an identical set of candidates has the same answer (no picks) and is not solved again.
+TieStats lexicographic_picks(const Mdp& mdp, const double* r, std::span<const double> values,
+                             double tol, double tie_tolerance, std::span<const StateId> tied,
+                             const Policy& policy, const std::vector<int>& order, bool may_reuse,
+                             TieWorkspace& ws, std::vector<TiePick>& picks);
+
+}  // namespace styleirl
