@@ -5,6 +5,7 @@ add_library(styleirl_cli STATIC
   json_output.cpp
   grid_world_example.cpp
   solve_command.cpp
+  solve_options.cpp
   blend_command.cpp
   mu_command.cpp
   bench_solve_command.cpp

@@ -6,6 +6,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/options.h"
+#include "app/cli/solve_options.h"
 #include "core/learn/blend.h"
 #include "core/mdp/mdp_json.h"
 #include "core/solve/feature_expectations.h"
@@ -13,7 +14,7 @@
 namespace styleirl::cli {
 
 Status run_blend(const std::vector<std::string>& args, std::ostream& out) {
-  Result<Options> o = Options::parse(args, {"mdp", "style", "mix"});
+  Result<Options> o = Options::parse(args, {"mdp", "style", "mix", "priority", "tie-tolerance"});
   if (!o) return Error{o.error()};
   Result<std::string> mdp_path = o->required("mdp");
   if (!mdp_path) return Error{mdp_path.error()};
@@ -39,7 +40,9 @@ Status run_blend(const std::vector<std::string>& args, std::ostream& out) {
 
   Result<Mdp> mdp = load_mdp_json(*mdp_path);
   if (!mdp) return Error{mdp.error()};
-  Result<Solution> sol = solve_blend(*mdp, styles, mix);
+  Result<SolveParams> params = read_solve_params(*o, mdp->feature_names());
+  if (!params) return Error{params.error()};
+  Result<Solution> sol = solve_blend(*mdp, styles, mix, *params);
   if (!sol) return Error{sol.error()};
   const std::vector<double> mu =
       mean_policy_feature_expectations(*mdp, sol->policy, mdp->start_states());

@@ -25,15 +25,17 @@ const std::vector<Command>& commands() {
        "regenerate assets/examples/gridworld.{mdp,demos}.json from gridworld.map",
        run_example},
       {{"solve"},
-       "solve --mdp FILE --weights W1,W2,... [--priority F1,F2,...] [--out FILE]",
+       "solve --mdp FILE --weights W1,W2,... [--priority F1,F2,...] [--tie-tolerance T] "
+       "[--out FILE]",
        "optimal deterministic policy and exact values: {\"policy\", \"values\", \"seconds\"}",
        run_solve},
       {{"mu"},
-       "mu --mdp FILE (--weights W1,... | --demos FILE)",
+       "mu --mdp FILE (--weights W1,... [--priority F1,...] [--tie-tolerance T] | --demos FILE)",
        "feature expectations averaged over start states (policy) or trajectories (demos)",
        run_mu},
       {{"blend"},
-       "blend --mdp FILE --style W1,... --style W1,... [...] [--mix C1,C2,...]",
+       "blend --mdp FILE --style W1,... --style W1,... [...] [--mix C1,C2,...] "
+       "[--priority F1,...] [--tie-tolerance T]",
        "solve a blend of learned styles (Figure 1f): {\"weights\", \"mu\", \"policy\", ...}",
        run_blend},
       {{"bench", "solve"},
@@ -44,12 +46,14 @@ const std::vector<Command>& commands() {
       {{"learn"},
        "learn --mdp FILE --demos FILE [--mdp FILE --demos FILE ...] "
        "[--algo convex|projection|maxmargin] [--max-iter N] [--patience N] [--time-budget S] "
-       "[--target D] [--horizon infinite|example] [--initial W1,...] [--out FILE]",
+       "[--target D] [--horizon infinite|example] [--initial W1,...] [--priority F1,...] "
+       "[--tie-tolerance T] [--out FILE]",
        "learn reward weights from examples: {\"algo\", \"weights\", \"mu\", \"distance\", "
        "\"history\", ...}",
        run_learn},
       {{"compare"},
-       "compare --mdp FILE --demos FILE [...] [--max-iter N] [--patience N] [--out FILE]",
+       "compare --mdp FILE --demos FILE [...] [--max-iter N] [--patience N] [--priority F1,...] "
+       "[--tie-tolerance T] [--out FILE]",
        "Convex AL, projection and max-margin AL on one problem: table and best-distance curves",
        run_compare},
       {{"bench", "learn"},
@@ -90,6 +94,10 @@ void print_help(std::ostream& out) {
   for (const Command& c : commands()) {
     out << "  styleirl " << c.usage << "\n      " << c.summary << "\n";
   }
+  out << "\n  --priority F1,F2,...   ties between optimal policies go to the largest feature\n"
+         "                         expectations in this order (feature names or 0-based\n"
+         "                         indices; unlisted features follow in index order)\n"
+         "  --tie-tolerance T      relative tolerance under which Q-values tie (default 1e-9)\n";
   out << "\n  styleirl COMMAND --help   shows a command's usage\n"
          "exit status: 0 success, 1 the command failed (one line on stderr says why), 2 bad "
          "usage\n";

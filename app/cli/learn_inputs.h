@@ -13,8 +13,9 @@
 namespace styleirl::cli {
 
 // The options these read, for Options::parse.
-inline const std::set<std::string> kLearnValued = {"mdp",      "demos",       "horizon", "max-iter",
-                                                   "patience", "time-budget", "target",  "initial"};
+inline const std::set<std::string> kLearnValued = {
+    "mdp",         "demos",  "horizon", "max-iter", "patience",
+    "time-budget", "target", "initial", "priority", "tie-tolerance"};
 
 struct LearnInputs {
   std::unique_ptr<ProblemFiles> files;  // owns the MDPs the problem points into

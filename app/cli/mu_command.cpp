@@ -1,6 +1,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/options.h"
+#include "app/cli/solve_options.h"
 #include "core/mdp/demonstrations_json.h"
 #include "core/mdp/mdp_json.h"
 #include "core/solve/feature_expectations.h"
@@ -11,7 +12,8 @@ namespace styleirl::cli {
 // mu of the optimal policy for --weights, averaged over the MDP's start states (Eq. 6), or of
 // the recorded trajectories of --demos, averaged over trajectories (Eq. 7).
 Status run_mu(const std::vector<std::string>& args, std::ostream& out) {
-  Result<Options> o = Options::parse(args, {"mdp", "weights", "demos", "priority"});
+  Result<Options> o =
+      Options::parse(args, {"mdp", "weights", "demos", "priority", "tie-tolerance"});
   if (!o) return Error{o.error()};
   Result<std::string> mdp_path = o->required("mdp");
   if (!mdp_path) return Error{mdp_path.error()};
@@ -20,6 +22,13 @@ Status run_mu(const std::vector<std::string>& args, std::ostream& out) {
   }
   Result<Mdp> mdp = load_mdp_json(*mdp_path);
   if (!mdp) return Error{mdp.error()};
+  if (o->has("demos") && (o->has("priority") || o->has("tie-tolerance"))) {
+    return Error{
+        "--priority and --tie-tolerance choose among tied optimal policies: they go with "
+        "--weights, not --demos"};
+  }
+  Result<SolveParams> params = read_solve_params(*o, mdp->feature_names());
+  if (!params) return Error{params.error()};
 
   std::vector<double> mu;
   if (o->has("weights")) {
@@ -27,7 +36,7 @@ Status run_mu(const std::vector<std::string>& args, std::ostream& out) {
     if (!text) return Error{text.error()};
     Result<std::vector<double>> w = parse_number_list(*text, "--weights");
     if (!w) return Error{w.error()};
-    Result<Solution> sol = solve(*mdp, *w);
+    Result<Solution> sol = solve(*mdp, *w, *params);
     if (!sol) return Error{"--weights: " + sol.error()};
     mu = mean_policy_feature_expectations(*mdp, sol->policy, mdp->start_states());
   } else {

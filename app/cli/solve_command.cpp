@@ -3,32 +3,11 @@
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/options.h"
+#include "app/cli/solve_options.h"
 #include "core/mdp/mdp_json.h"
 #include "core/solve/optimal_policy.h"
 
 namespace styleirl::cli {
-
-namespace {
-
-Result<SolveParams> solve_params(const Options& o) {
-  SolveParams params;
-  if (Result<std::optional<std::string>> p = o.single("priority"); !p) {
-    return Error{p.error()};
-  } else if (p->has_value()) {
-    Result<std::vector<double>> list = parse_number_list(**p, "--priority");
-    if (!list) return Error{list.error()};
-    for (double f : *list) {
-      if (f != static_cast<int>(f)) return Error{"--priority lists feature indices (integers)"};
-      params.feature_priority.push_back(static_cast<int>(f));
-    }
-  }
-  Result<double> tol = o.real("tie-tolerance", params.tie_tolerance);
-  if (!tol) return Error{tol.error()};
-  params.tie_tolerance = *tol;
-  return params;
-}
-
-}  // namespace
 
 Status run_solve(const std::vector<std::string>& args, std::ostream& out) {
   Result<Options> o = Options::parse(args, {"mdp", "weights", "out", "priority", "tie-tolerance"});
@@ -39,13 +18,13 @@ Status run_solve(const std::vector<std::string>& args, std::ostream& out) {
   if (!weights_text) return Error{weights_text.error()};
   Result<std::vector<double>> w = parse_number_list(*weights_text, "--weights");
   if (!w) return Error{w.error()};
-  Result<SolveParams> params = solve_params(*o);
-  if (!params) return Error{params.error()};
   Result<std::optional<std::string>> out_path = o->single("out");
   if (!out_path) return Error{out_path.error()};
 
   Result<Mdp> mdp = load_mdp_json(*mdp_path);
   if (!mdp) return Error{mdp.error()};
+  Result<SolveParams> params = read_solve_params(*o, mdp->feature_names());
+  if (!params) return Error{params.error()};
   Result<Solution> sol = solve(*mdp, *w, *params);
   if (!sol) return Error{"--weights: " + sol.error()};
 
