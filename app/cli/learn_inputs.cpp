@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "app/cli/json_output.h"
+#include "app/cli/solve_options.h"
 #include "core/learn/convex_learner.h"
 
 namespace styleirl::cli {
@@ -33,7 +34,7 @@ Result<LearnInputs> read_learn_inputs(const Options& o) {
     }
   }
   LearnerOptions options;
-  Result<int64_t> max_iter = o.integer("max-iter", 100, 1, 1000000);
+  Result<int64_t> max_iter = o.integer("max-iter", 200, 1, 1000000);
   if (!max_iter) return Error{max_iter.error()};
   options.stop.max_iterations = static_cast<int>(*max_iter);
   Result<int64_t> patience = o.integer("patience", 0, 0, 1000000);
@@ -63,6 +64,10 @@ Result<LearnInputs> read_learn_inputs(const Options& o) {
   Result<LearningProblem> problem = LearningProblem::create(in.files->examples, horizon);
   if (!problem) return Error{problem.error()};
   in.problem = std::make_unique<LearningProblem>(std::move(*problem));
+  // Every solve of the learners (each MDP of the problem) breaks ties by the same rule.
+  Result<SolveParams> solve = read_solve_params(o, in.problem->feature_names());
+  if (!solve) return Error{solve.error()};
+  options.oracle.solve = std::move(*solve);
   if (Status s = options.validate(in.problem->num_features()); !s) return Error{s.error()};
   in.options = std::move(options);
   return in;
@@ -87,6 +92,7 @@ void write_learner_json(std::ostream& out, const Learner& learner) {
       << ",\n \"mu\": " << array(r.mu) << ",\n \"distance\": " << json_number(r.distance)
       << ", \"iterations\": " << r.iterations << ", \"best_iteration\": " << r.best_iteration
       << ", \"stop\": " << json_string(std::string(to_string(r.stop)))
+      << ", \"certified\": " << (r.certified ? "true" : "false")
       << ", \"seconds\": " << json_number(r.seconds)
       << ", \"solve_seconds\": " << json_number(r.solve_seconds)
       << ", \"geometry_seconds\": " << json_number(r.geometry_seconds);

@@ -216,7 +216,11 @@ Result<Learner::Outcome> ConvexLearner::iterate(LearnerReport& report) {
           choice = table_.choose(ctx, options().saturation_tolerance * scale());
         }
         report.geometry_seconds += seconds_since(t0);
-        if (!choice) return Outcome::kFinished;  // Algorithm 1, line 13
+        if (!choice) return Outcome::kFinished;  // Algorithm 1, line 13: N(C) is empty
+        if (options().certified_stop && certified_by(*choice)) {
+          certifying_claim_ = choice->outside ? 3 : 4;
+          return Outcome::kCertified;  // line 13: Claims 3 and 4
+        }
         report.phase = choice->outside ? "outside" : "inside";
         report.facets = table_.size();
         report.open_facets = table_.open();
@@ -254,7 +258,20 @@ Result<Learner::Outcome> ConvexLearner::iterate(LearnerReport& report) {
   }
 }
 
+bool ConvexLearner::certified_by(const FacetTable::Choice& choice) const {
+  const double t = best_distance();
+  const double perp = frame_.residual(mu_expert());
+  const double t_frame = std::sqrt(std::max(t * t - perp * perp, 0.0));
+  return certifies_best(choice.outside, choice.beyond, choice.distance, t_frame,
+                        options().saturation_tolerance * scale());
+}
+
+bool ConvexLearner::proves_answer() const {
+  return forced_saturations_ == 0 && problem().horizon() == HorizonMode::kInfinite;
+}
+
 void ConvexLearner::on_examples_added() {
+  certifying_claim_ = 0;
   const int k = problem().num_features();
   frame_ = AffineFrame(k, options().span_tolerance * scale());
   points_.clear();

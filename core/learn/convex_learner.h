@@ -23,8 +23,16 @@
 //     - solve w = n(f), giving mu(n(f)); if n(f) . mu(n(f)) <= o(f) + tolerance, f is
 //       saturated: its plane supports Co(U), so f is a facet of Co(U) (Appendix, Claims 3-4)
 //       and no later point lies beyond it; else mu(n(f)) is new and goes into H;
-//     - stop (line 13) when no non-saturated facet remains: then H = Co(U), every vertex of
-//       Co(U) has been found, and the answer is exact.
+//     - stop (line 13) when no non-saturated facet remains ("converged": then H = Co(U), every
+//       vertex of Co(U) has been found), or as soon as the chosen open facet proves by Claim 3
+//       (mu_E outside) or Claim 4 (inside) that every vertex not yet found is farther from
+//       mu_E than the best one found ("certified", facet_table.h: certifies_best). In the
+//       reduced frame the test uses mu_E's projection and t' = sqrt(t^2 - |mu_E_perp|^2).
+//       Either way the answer is the nearest to mu_E of all the policies the solver can return
+//       (the vertices of Co(U) under the tie rule), not of every deterministic policy; and
+//       only if no facet was closed by the rounding guard and mu is the infinite-horizon one
+//       (with --horizon example mu(w) is not the maximiser of w . mu: result().certified is
+//       false). After refinement the proof starts over.
 //   The result is the discovered w with the smallest ||mu_E - mu(w)|| (Eq. 8).
 //
 // Saturation marks stay valid across insertions: a saturated facet's plane supports Co(U), so
@@ -77,6 +85,8 @@ class ConvexLearner : public Learner {
   size_t num_points() const { return points_.size(); }
   size_t point_policy(int label) const { return points_[label].policy; }  // hull label -> policy
   int64_t forced_saturations() const { return forced_saturations_; }
+  // The claim that certified the stop (3: mu_E outside, 4: inside), 0 if none did.
+  int certifying_claim() const { return certifying_claim_; }
 
  private:
   enum class Phase { kInitial, kAl, kProbe, kHull };
@@ -110,6 +120,10 @@ class ConvexLearner : public Learner {
   FacetTable table_;
   std::vector<std::pair<double, size_t>> solved_;  // (w[0], policy), sorted: known_saturated
   int64_t forced_saturations_ = 0;  // facets closed by the rounding guard in iterate()
+  int certifying_claim_ = 0;
+  bool proves_answer() const override;
+  // Claims 3-4 for the chosen facet, with the best distance in the frame (see facet_table.h).
+  bool certified_by(const FacetTable::Choice& choice) const;
 };
 
 }  // namespace styleirl

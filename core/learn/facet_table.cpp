@@ -121,6 +121,11 @@ void FacetTable::mark_saturated(uint64_t id) {
   ++saturated_;
 }
 
+bool certifies_best(bool outside, double beyond, double distance, double t, double margin) {
+  if (outside) return beyond < -(t + margin);  // Claim 3
+  return distance > t + margin;                // Claim 4
+}
+
 std::optional<FacetTable::Choice> FacetTable::choose(const Context& context,
                                                      double outside_tolerance) {
   if (open() == 0) return std::nullopt;
@@ -156,7 +161,7 @@ std::optional<FacetTable::Choice> FacetTable::choose(const Context& context,
     }
   }
   const Entry& e = entries_[slot];
-  return Choice{e.id, outside, e.normal, e.offset};
+  return Choice{e.id, outside, e.normal, e.offset, e.beyond, outside ? -1.0 : e.distance};
 }
 
 void FacetTable::for_each(const std::function<void(const Entry&)>& visit) const {

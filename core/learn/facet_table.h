@@ -28,6 +28,19 @@
 
 namespace styleirl {
 
+// Algorithm 1, line 13, as the Appendix proves it (Claims 3 and 4): whether `choice`, the open
+// facet choose() returned, shows every point of Co(U) not yet found to be farther than t from
+// mu_E. Every such point lies beyond an open facet (saturated facets support Co(U)), so:
+//   - Claim 3 (mu_E inside or outside): if n . y_E - o < -t for every open facet, each such
+//     point x has |y_E - x| >= n . (x - y_E) > o - n . y_E > t. Outside, the choice has the
+//     largest n . y_E - o of the open facets.
+//   - Claim 4 (mu_E inside the hull): the segment from y_E to x leaves the hull through an open
+//     facet, so if every open facet is farther than t, so is x. (The printed line 13 has "<";
+//     the proof needs ">".) Inside, the choice is the nearest open facet, by exact distance.
+// t is the best distance found, in the frame's coordinates (t' = sqrt(t^2 - |mu_E_perp|^2) when
+// mu_E lies off the span); margin, a rounding allowance, must also be exceeded.
+bool certifies_best(bool outside, double beyond, double distance, double t, double margin);
+
 class FacetTable {
  public:
   struct Entry {
@@ -55,6 +68,8 @@ class FacetTable {
     bool outside = false;        // mu_E is outside the hull (chosen by n . mu_E - o)
     std::vector<double> normal;  // frame coordinates
     double offset = 0.0;
+    double beyond = 0.0;     // n . y_E - o: the largest over the open facets when outside
+    double distance = -1.0;  // inside: the exact distance from y_E, the least over the open facets
   };
 
   void clear();

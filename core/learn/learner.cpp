@@ -60,6 +60,8 @@ std::string_view to_string(StopReason reason) {
       return "running";
     case StopReason::kConverged:
       return "converged";
+    case StopReason::kCertified:
+      return "certified";
     case StopReason::kMaxIterations:
       return "max_iterations";
     case StopReason::kPatience:
@@ -148,6 +150,7 @@ bool Learner::step() {
     return false;
   }
   if (*outcome == Outcome::kFinished) stop_ = StopReason::kConverged;
+  if (*outcome == Outcome::kCertified) stop_ = StopReason::kCertified;
   return solved_this_step_;
 }
 
@@ -212,7 +215,10 @@ Status Learner::add_examples(std::vector<Example> more) {
 Status Learner::set_stop_criteria(const StopCriteria& stop) {
   if (Status s = stop.validate(); !s) return s;
   options_.stop = stop;
-  if (stop_ != StopReason::kFailed && stop_ != StopReason::kConverged) stop_ = StopReason::kRunning;
+  if (stop_ != StopReason::kFailed && stop_ != StopReason::kConverged &&
+      stop_ != StopReason::kCertified) {
+    stop_ = StopReason::kRunning;
+  }
   segment_start_ = iterations_;
   last_improvement_ = iterations_;
   segment_seconds_ = 0.0;
@@ -235,6 +241,8 @@ LearnerResult Learner::result() const {
   r.solve_seconds = oracle_.solve_seconds();
   r.geometry_seconds = geometry_seconds_;
   fill_mixture(r);
+  r.certified =
+      (stop_ == StopReason::kConverged || stop_ == StopReason::kCertified) && proves_answer();
   return r;
 }
 

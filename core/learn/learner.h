@@ -9,7 +9,8 @@
 //   LearnerResult r = learner.result();
 //
 // Stops, checked before each iteration (stop_reason() says which fired):
-//   - the algorithm's own end (kConverged: e.g. Convex AL has no non-saturated facet left);
+//   - the algorithm's own end (kConverged: e.g. Convex AL has no non-saturated facet left;
+//     kCertified: Convex AL proved no undiscovered policy is nearer mu_E, convex_learner.h);
 //   - max_iterations; patience (that many iterations without a better best distance);
 //   - time_budget_seconds (time spent inside step(), so a paused UI does not use it up);
 //   - target_distance (the best distance is at or below it);
@@ -34,7 +35,7 @@
 namespace styleirl {
 
 struct StopCriteria {
-  int max_iterations = 100;          // >= 1
+  int max_iterations = 200;          // >= 1
   int patience = 0;                  // 0: no "no improvement" stop
   double time_budget_seconds = 0.0;  // 0: none
   double target_distance = 0.0;      // stop once the best distance is <= this
@@ -56,6 +57,9 @@ struct LearnerOptions {
   double epsilon = 1e-10;
   double saturation_tolerance = 1e-9;
   double span_tolerance = 1e-6;
+  // Convex AL stops as soon as Claims 3-4 prove the answer (kCertified); false: only when no
+  // open facet is left (kConverged), which finds every vertex of Co(U) (tests, measurements).
+  bool certified_stop = true;
   OracleParams oracle;
 
   Status validate(int num_features) const;
@@ -64,6 +68,7 @@ struct LearnerOptions {
 enum class StopReason {
   kRunning,
   kConverged,
+  kCertified,
   kMaxIterations,
   kPatience,
   kTimeBudget,
@@ -110,6 +115,10 @@ struct LearnerResult {
   std::vector<double> mixture;
   std::vector<double> mixture_mu;
   double mixture_distance = std::numeric_limits<double>::quiet_NaN();
+  // The answer is proven the nearest to mu_E of all the policies the solver can return (Convex
+  // AL's converged or certified stop, with no facet closed by its rounding guard, infinite
+  // horizon). False for every other stop and learner.
+  bool certified = false;
 };
 
 class Learner {
@@ -148,7 +157,7 @@ class Learner {
  protected:
   Learner(LearningProblem problem, const LearnerOptions& options);
 
-  enum class Outcome { kContinue, kFinished };
+  enum class Outcome { kContinue, kFinished, kCertified };
   // One iteration: solve (through solve_policy) and update. Return kFinished when the
   // algorithm has ended; an iteration that ends without solving adds no report.
   virtual Result<Outcome> iterate(LearnerReport& report) = 0;
@@ -156,6 +165,12 @@ class Learner {
   virtual void on_examples_added() = 0;
   // The mixed policy, for result(); default none.
   virtual void fill_mixture(LearnerResult&) const {}
+  // Whether the stop (kConverged or kCertified) proves the answer (LearnerResult::certified).
+  virtual bool proves_answer() const { return false; }
+  // The best distance found so far (infinity before the first policy).
+  double best_distance() const {
+    return policies_.empty() ? std::numeric_limits<double>::infinity() : policies_[best_].distance;
+  }
 
   // Solves unit weights w, records the policy (or finds the identical w solved before) and
   // fills the report's w, mu, distance and solve_seconds. Returns the policy's index.

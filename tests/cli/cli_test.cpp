@@ -101,6 +101,23 @@ TEST_CASE("bad command lines get one clear line and a non-zero exit", "[cli]") {
       {{"solve", "--mdp", "/nonexistent/x.json", "--weights", "1"}, 1, "/nonexistent/x.json"},
       {{"solve", "--mdp", kMdp, "--mdp", kMdp, "--weights", "1,2,3"}, 1, "more than once"},
       {{"solve", "--mdp", kMdp, "--weights", "1,2,3", "--priority", "0,0"}, 1, "twice"},
+      {{"solve", "--mdp", kMdp, "--weights", "1,2,3", "--priority", "goal,goal"}, 1, "twice"},
+      {{"solve", "--mdp", kMdp, "--weights", "1,2,3", "--priority", "lava"},
+       1,
+       "--priority: no feature is named 'lava' (the features are 0 'move', 1 'water', 2 'goal')"},
+      {{"solve", "--mdp", kMdp, "--weights", "1,2,3", "--priority", "7"},
+       1,
+       "--priority: feature index 7 is out of range: the MDP has 3 features"},
+      {{"solve", "--mdp", kMdp, "--weights", "1,2,3", "--tie-tolerance", "2"},
+       1,
+       "--tie-tolerance"},
+      {{"mu", "--mdp", kMdp, "--weights", "1,1,1", "--priority", "7"}, 1, "feature index 7"},
+      {{"mu", "--mdp", kMdp, "--demos", kDemos, "--priority", "goal"}, 1, "not --demos"},
+      {{"learn", "--mdp", kMdp, "--demos", kDemos, "--priority", "lava"}, 1, "'lava'"},
+      {{"compare", "--mdp", kMdp, "--demos", kDemos, "--priority", "9"}, 1, "feature index 9"},
+      {{"blend", "--mdp", kMdp, "--style", "1,0,0", "--style", "0,0,1", "--priority", "x"},
+       1,
+       "'x'"},
       {{"mu", "--mdp", kMdp}, 1, "exactly one of --weights"},
       {{"mu", "--mdp", kMdp, "--weights", "1,1,1", "--demos", kDemos}, 1, "exactly one of"},
       {{"mu", "--mdp", kMdp, "--demos", kMdp}, 1, kMdp},
@@ -123,6 +140,38 @@ TEST_CASE("bad command lines get one clear line and a non-zero exit", "[cli]") {
   }
 }
 
+TEST_CASE("mu --priority takes feature names or indices, and ties give a vertex", "[cli]") {
+  // The two-step tie of issue 12: for w = (1, 1) every policy ties; the vertices are
+  // (2, 0.25) and (0.25, 2), and the middle point (1.25, 1) must never come back.
+  TempDir dir;
+  const fs::path mdp = dir.path / "tie.mdp.json";
+  std::ofstream(mdp) << R"({"format": "styleirl-mdp/1", "gamma": 0.5,
+    "feature_names": ["left", "right"], "start_states": [0], "states": [
+    {"actions": [{"next": 1, "phi": [1, 0]}, {"next": 1, "phi": [0, 1]}]},
+    {"actions": [{"next": 2, "phi": [0.5, 0]}, {"next": 3, "phi": [0, 0.5]}]},
+    {"actions": [{"next": 2, "phi": [0, 2]}]},
+    {"actions": [{"next": 3, "phi": [2, 0]}]}]})";
+  auto mu = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"mu", "--mdp", mdp.string(), "--weights", "1,1"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    Run r = run(args);
+    REQUIRE(r.code == 0);
+    return json::parse(r.out)["mu"].get<std::vector<double>>();
+  };
+  for (const auto& first :
+       {std::vector<std::string>{}, {"--priority", "left"}, {"--priority", "0"}}) {
+    const std::vector<double> m = mu(first);
+    CHECK(m[0] == Approx(2.0));
+    CHECK(m[1] == Approx(0.25));
+  }
+  for (const auto& second :
+       {std::vector<std::string>{"--priority", "right"}, {"--priority", "1,0"}}) {
+    const std::vector<double> m = mu(second);
+    CHECK(m[0] == Approx(0.25));
+    CHECK(m[1] == Approx(2.0));
+  }
+}
+
 TEST_CASE("--help documents every command", "[cli]") {
   Run r = run({"--help"});
   REQUIRE(r.code == 0);
@@ -132,6 +181,8 @@ TEST_CASE("--help documents every command", "[cli]") {
   Run s = run({"solve", "--help"});
   CHECK(s.code == 0);
   CHECK_THAT(s.out, Catch::Contains("--weights"));
+  CHECK_THAT(r.out, Catch::Contains("--tie-tolerance"));
+  CHECK_THAT(r.out, Catch::Contains("--priority F1,F2,..."));
 }
 
 TEST_CASE("bench solve reports speed, the memory bound and peak memory", "[cli]") {
@@ -181,7 +232,8 @@ TEST_CASE("demo solves the bundled example and shows mu beside mu_E", "[cli]") {
   CHECK_THAT(r.out, Catch::Contains("mu_E (examples)"));
   CHECK_THAT(r.out, Catch::Contains("53 states"));
   CHECK_THAT(r.out, Catch::Contains("with Convex AL"));
-  CHECK_THAT(r.out, Catch::Contains("stopped: converged"));
+  // Convex AL ends by itself: no open facet left, or the Claims 3-4 certificate.
+  CHECK_THAT(r.out, Catch::Contains("stopped: certified") || Catch::Contains("stopped: converged"));
 }
 
 TEST_CASE("blend solves the interpolated style; the ends equal the styles themselves", "[cli]") {

@@ -59,9 +59,13 @@ TEST_CASE("learn prints the learned weights and the history as JSON", "[cli][lea
     }
     CHECK(j["distance"].get<double>() == best);
     if (algo == "convex") {
+      // The example ends by the Claims 3-4 certificate within 25 iterations (11 today).
+      CHECK(j["stop"] == "certified");
+      CHECK(j["certified"] == true);
       CHECK(j["hull"]["dimension"] == 3);
       CHECK(!j.contains("mixture"));
     } else {
+      CHECK(j["certified"] == false);
       REQUIRE(j["mixture"]["weights"].size() == j["mixture"]["policies"].size());
       CHECK(j["mixture"]["distance"].get<double>() <= j["distance"].get<double>() + 1e-9);
     }
@@ -121,6 +125,8 @@ TEST_CASE("compare prints the table and the best-distance curves", "[cli][compar
   const json j = json::parse(in);
   REQUIRE(j["learners"].size() == 3);
   CHECK(j["learners"][0]["algo"] == "convex");
+  CHECK(j["learners"][0]["certified"] == (j["learners"][0]["stop"] == "certified"));
+  CHECK(j["learners"][1]["certified"] == false);
   fs::remove(out);
 }
 

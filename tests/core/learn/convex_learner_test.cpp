@@ -195,6 +195,7 @@ TEST_CASE("Convex AL finds the closest optimal policy that brute force finds", "
 
     LearnerOptions o;
     o.stop.max_iterations = 10000;
+    o.certified_stop = false;  // to the end: every vertex found
     std::unique_ptr<Learner> l = learner_of(Algorithm::kConvex, std::move(problem), o);
     const double tol = 1e-7;
     while (l->step()) check_saturated_facets_support(as_convex(*l), all, tol);
@@ -227,6 +228,7 @@ TEST_CASE("Convex AL over examples from two MDPs matches brute force", "[learn][
   const double target = min_distance(extreme_points(all), problem.mu_expert());
   LearnerOptions o;
   o.stop.max_iterations = 10000;
+  o.certified_stop = false;  // to the end: every vertex found
   std::unique_ptr<Learner> l = learner_of(Algorithm::kConvex, std::move(problem), o);
   run(*l);
   REQUIRE(l->stop_reason() == StopReason::kConverged);
@@ -244,7 +246,7 @@ TEST_CASE("Convex AL beats the AL methods' single policies when mu_E is not real
     o.stop.max_iterations = 5000;
     std::unique_ptr<Learner> convex = learner_of(Algorithm::kConvex, problem_of(ex), o);
     run(*convex);
-    REQUIRE(convex->stop_reason() == StopReason::kConverged);
+    REQUIRE(convex->result().certified);  // converged or certified
     for (Algorithm algo : {Algorithm::kProjection, Algorithm::kMaxMargin}) {
       std::unique_ptr<Learner> al = learner_of(algo, problem_of(ex), o);
       run(*al);
@@ -343,7 +345,7 @@ TEST_CASE("Convex AL handles degenerate feature expectations", "[learn][convex]"
     big.stop.max_iterations = 5000;
     std::unique_ptr<Learner> l = learner_of(Algorithm::kConvex, std::move(p), big);
     run(*l);
-    REQUIRE(l->stop_reason() == StopReason::kConverged);
+    REQUIRE(l->result().certified);  // converged or certified
     CHECK(as_convex(*l).span_dimension() <= 2);
     CHECK(l->result().distance == Approx(target).margin(1e-9));
   }
@@ -369,7 +371,7 @@ TEST_CASE("Convex AL handles degenerate feature expectations", "[learn][convex]"
     big.stop.max_iterations = 5000;
     std::unique_ptr<Learner> l = learner_of(Algorithm::kConvex, std::move(p), big);
     run(*l);
-    REQUIRE(l->stop_reason() == StopReason::kConverged);
+    REQUIRE(l->result().certified);  // converged or certified
     CHECK(as_convex(*l).span_dimension() == 2);
     CHECK(l->result().distance == Approx(target).margin(1e-9));
   }
@@ -447,5 +449,93 @@ TEST_CASE("Convex AL's facet table follows the hull through every insertion", "[
       ++checked;
     }
     CHECK(checked > 10);
+  }
+}
+
+TEST_CASE("the certificate's comparisons (Claims 3 and 4) go the way the proof needs",
+          "[learn][convex]") {
+  // Claim 4, inside: the nearest open facet farther than t proves the answer; nearer does not
+  // (the printed line 13 has this comparison flipped).
+  CHECK(certifies_best(false, -5.0, 2.0, 1.0, 0.0));
+  CHECK_FALSE(certifies_best(false, -5.0, 0.5, 1.0, 0.0));
+  CHECK_FALSE(certifies_best(false, -5.0, 1.0, 1.0, 1e-9));  // at the bound: not yet
+  // Claim 3, outside: every open facet's plane at more than t below mu_E.
+  CHECK(certifies_best(true, -2.0, -1.0, 1.0, 0.0));
+  CHECK_FALSE(certifies_best(true, -0.5, -1.0, 1.0, 0.0));
+  CHECK_FALSE(certifies_best(true, 0.3, -1.0, 1.0, 0.0));
+}
+
+TEST_CASE("Convex AL's certified stop answers what brute force does, in fewer iterations",
+          "[learn][convex]") {
+  // As the brute-force test above, but stopping at the certificate: the same answer, and
+  // result().certified. Long random walks put mu_E inside the hull (Claim 4); walks of two
+  // steps leave it near the origin, outside the hull of the infinite-horizon mu (Claim 3).
+  int by_claim[5] = {0, 0, 0, 0, 0};
+  int fewer = 0;
+  for (uint64_t seed = 1; seed <= 40; ++seed) {
+    const int64_t states = 3 + static_cast<int64_t>(seed % 4);
+    const int actions = 2 + static_cast<int>(seed % 2);
+    const int k = 2 + static_cast<int>(seed % 3);
+    const Mdp mdp = random_mdp(states, actions, k, seed, 0.8);
+    const int steps = seed % 4 == 0 ? 2 : 40;
+    std::vector<Example> ex = {{&mdp, random_walk(mdp, 0, steps, seed), "walk"}};
+    if (seed % 2 == 0) ex.push_back({&mdp, random_walk(mdp, 1, steps, seed + 100), "walk 2"});
+    LearningProblem problem = problem_of(ex);
+    const std::vector<std::vector<double>> all = all_policy_mus(problem);
+    const double target = min_distance(extreme_points(all), problem.mu_expert());
+
+    LearnerOptions o;
+    o.stop.max_iterations = 10000;
+    std::unique_ptr<Learner> certified = learner_of(Algorithm::kConvex, problem, o);
+    run(*certified);
+    o.certified_stop = false;
+    std::unique_ptr<Learner> exhaustive = learner_of(Algorithm::kConvex, std::move(problem), o);
+    run(*exhaustive);
+    INFO("seed " << seed << ": " << certified->result().iterations << " against "
+                 << exhaustive->result().iterations << " iterations");
+    const StopReason stop = certified->stop_reason();
+    REQUIRE((stop == StopReason::kCertified || stop == StopReason::kConverged));
+    CHECK(certified->result().distance == Approx(target).margin(1e-9));
+    CHECK(certified->result().certified);
+    CHECK(exhaustive->result().certified);
+    by_claim[as_convex(*certified).certifying_claim()]++;
+    fewer += certified->result().iterations < exhaustive->result().iterations;
+  }
+  CHECK(by_claim[4] >= 5);  // mu_E inside: Claim 4 fired
+  CHECK(by_claim[3] >= 2);  // mu_E outside: Claim 3 fired
+  CHECK(fewer >= 10);
+}
+
+TEST_CASE("certified is false where the proof does not hold", "[learn][convex]") {
+  const Mdp mdp = random_mdp(5, 3, 3, 77, 0.8);
+  std::vector<Example> ex = {{&mdp, random_walk(mdp, 0, 40, 77), "walk"}};
+  LearnerOptions o;
+  o.stop.max_iterations = 10000;
+  SECTION("--horizon example: mu(w) does not maximise w . mu") {
+    std::unique_ptr<Learner> l =
+        learner_of(Algorithm::kConvex, problem_of(ex, HorizonMode::kExampleLength), o);
+    run(*l);
+    CHECK_FALSE(l->result().certified);
+  }
+  SECTION("a limit") {
+    o.stop.max_iterations = 2;
+    std::unique_ptr<Learner> l = learner_of(Algorithm::kConvex, problem_of(ex), o);
+    run(*l);
+    CHECK(l->stop_reason() == StopReason::kMaxIterations);
+    CHECK_FALSE(l->result().certified);
+  }
+  SECTION("the AL methods never certify") {
+    std::unique_ptr<Learner> l = learner_of(Algorithm::kProjection, problem_of(ex), o);
+    run(*l);
+    CHECK_FALSE(l->result().certified);
+  }
+  SECTION("after refinement, until the bound holds again") {
+    std::unique_ptr<Learner> l = learner_of(Algorithm::kConvex, problem_of(ex), o);
+    run(*l);
+    REQUIRE(l->result().certified);
+    REQUIRE(l->add_examples({{&mdp, random_walk(mdp, 2, 40, 78), "more"}}).ok());
+    CHECK_FALSE(l->result().certified);
+    run(*l);
+    CHECK(l->result().certified);
   }
 }

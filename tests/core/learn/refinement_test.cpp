@@ -96,16 +96,16 @@ TEST_CASE("refined Convex AL ends where learning from scratch ends", "[learn][re
     o.stop.max_iterations = 5000;
     std::unique_ptr<Learner> refined = learner_of(Algorithm::kConvex, problem_of(first), o);
     run(*refined);
-    REQUIRE(refined->stop_reason() == StopReason::kConverged);
+    REQUIRE(refined->result().certified);
     const int before = refined->result().iterations;
     REQUIRE(refined->add_examples(more).ok());
     run(*refined);
-    REQUIRE(refined->stop_reason() == StopReason::kConverged);
+    REQUIRE(refined->result().certified);
     std::vector<Example> all = first;
     all.insert(all.end(), more.begin(), more.end());
     std::unique_ptr<Learner> scratch = learner_of(Algorithm::kConvex, problem_of(all), o);
     run(*scratch);
-    REQUIRE(scratch->stop_reason() == StopReason::kConverged);
+    REQUIRE(scratch->result().certified);
     INFO("seed " << seed << ": first run " << before << ", resumed for "
                  << refined->result().iterations - before << ", scratch "
                  << scratch->result().iterations);
