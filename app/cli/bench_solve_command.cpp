@@ -6,6 +6,8 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <span>
+#include <thread>
 
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
@@ -124,10 +126,47 @@ PassFloor measure_pass_floor(const Mdp& mdp, const SolveWorkspace& ws, const Sol
   return floor;
 }
 
+// --cancel-after S: a cold solve of w on another thread, cancelled from this one after S
+// seconds; latency is from setting the flag to the solve's return. Then a warm solve of w2 in
+// the same workspace must give `expected` (the workspace stays usable).
+struct CancelTrial {
+  bool cancelled = false;  // false: the solve finished within S
+  double latency = 0.0;
+  bool workspace_ok = false;
+};
+Result<CancelTrial> cancel_trial(const Mdp& mdp, std::span<const double> w,
+                                 std::span<const double> w2, const Policy& expected,
+                                 SolveWorkspace& ws, double after) {
+  std::atomic<bool> cancel{false};
+  SolveParams params;
+  params.cancel = &cancel;
+  Solution solution;
+  Status status;
+  std::chrono::steady_clock::time_point returned;
+  std::thread solver([&] {
+    status = solve_into(mdp, w, params, ws, solution, /*warm=*/false);
+    returned = std::chrono::steady_clock::now();
+  });
+  std::this_thread::sleep_for(std::chrono::duration<double>(after));
+  const auto set = std::chrono::steady_clock::now();
+  cancel.store(true);
+  solver.join();
+  CancelTrial trial;
+  trial.cancelled = is_cancelled(status);
+  if (!status && !trial.cancelled) return Error{status.error()};
+  trial.latency = trial.cancelled ? std::chrono::duration<double>(returned - set).count() : 0.0;
+  cancel.store(false);
+  if (Status s = solve_into(mdp, w2, params, ws, solution, /*warm=*/true); !s)
+    return Error{s.error()};
+  trial.workspace_ok = solution.policy == expected;
+  return trial;
+}
+
 }  // namespace
 
 Status run_bench_solve(const std::vector<std::string>& args, std::ostream& out) {
-  Result<Options> o = Options::parse(args, {"states", "actions", "features", "seed", "gamma"});
+  Result<Options> o =
+      Options::parse(args, {"states", "actions", "features", "seed", "gamma", "cancel-after"});
   if (!o) return Error{o.error()};
   RandomMdpSpec defaults;
   defaults.states = 1000000;
@@ -136,6 +175,11 @@ Status run_bench_solve(const std::vector<std::string>& args, std::ostream& out) 
   Result<RandomMdpSpec> parsed = random_mdp_spec(*o, defaults, 4096);
   if (!parsed) return Error{parsed.error()};
   const RandomMdpSpec spec = *parsed;
+  Result<double> cancel_after = o->real("cancel-after", -1.0);
+  if (!cancel_after) return Error{cancel_after.error()};
+  if (o->has("cancel-after") && !(*cancel_after >= 0.0 && *cancel_after <= 3600.0)) {
+    return Error{"--cancel-after must be between 0 and 3600 seconds"};
+  }
 
   auto t = std::chrono::steady_clock::now();
   Result<Mdp> mdp = make_random_mdp(spec);
@@ -229,7 +273,17 @@ Status run_bench_solve(const std::vector<std::string>& args, std::ostream& out) 
       << ", \"floor_seconds\": " << json_number(floor_seconds)
       << ", \"floor_ratio\": " << json_number(floor_seconds / bound_seconds)
       << ", \"mdp_mb\": " << json_number(mdp_mb) << ", \"peak_rss_mb\": " << json_number(peak_mb)
-      << ", \"memory_ratio\": " << json_number(peak_mb / mdp_mb) << "}\n";
+      << ", \"memory_ratio\": " << json_number(peak_mb / mdp_mb);
+  if (*cancel_after >= 0.0) {
+    Result<CancelTrial> trial =
+        cancel_trial(*mdp, w, w2, solution.policy, workspace, *cancel_after);
+    if (!trial) return Error{trial.error()};
+    out << ", \"cancel_after_seconds\": " << json_number(*cancel_after)
+        << ", \"cancelled\": " << (trial->cancelled ? "true" : "false")
+        << ", \"cancel_latency_seconds\": " << json_number(trial->latency)
+        << ", \"workspace_after_cancel_ok\": " << (trial->workspace_ok ? "true" : "false");
+  }
+  out << "}\n";
   return {};
 }
 

@@ -39,7 +39,8 @@ const std::vector<Command>& commands() {
        "solve a blend of learned styles (Figure 1f): {\"weights\", \"mu\", \"policy\", ...}",
        run_blend},
       {{"bench", "solve"},
-       "bench solve --states N --actions A --features K [--seed S] [--gamma G]",
+       "bench solve --states N --actions A --features K [--seed S] [--gamma G] "
+       "[--cancel-after S]",
        "cold solve, warm re-solve, memory bound and peak memory on a random MDP (one JSON line)",
        run_bench_solve},
       // Learners.

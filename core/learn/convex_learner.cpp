@@ -187,10 +187,10 @@ Result<Learner::Outcome> ConvexLearner::iterate(LearnerReport& report) {
           continue;
         }
         const Eigen::VectorXd u = probes_.front();
-        probes_.erase(probes_.begin());
         report.phase = "probe";
         Result<size_t> j = solve_policy({u.data(), static_cast<size_t>(u.size())}, report);
-        if (!j) return Error{j.error()};
+        if (!j) return Error{j.error()};  // (a cancelled probe stays pending)
+        probes_.erase(probes_.begin());
         note_solved();
         const auto t0 = Clock::now();
         Result<Insert> added = add_point(*j);

@@ -76,12 +76,26 @@ void FeatureOracle::keep(size_t mdp, int policy_id) {
   stored_bytes_ += bytes;
 }
 
+void FeatureOracle::forget(int policy_id) {
+  for (PerMdp& m : per_mdp_) {
+    for (size_t i = 0; i < m.kept.size(); ++i) {
+      if (m.kept[i].first != policy_id) continue;
+      stored_bytes_ -= m.kept[i].second.size() * sizeof(int32_t);
+      m.kept.erase(m.kept.begin() + static_cast<std::ptrdiff_t>(i));
+      break;
+    }
+  }
+}
+
 Result<std::vector<double>> FeatureOracle::sum_mu(std::span<const double> w, int policy_id) {
   const auto t = Clock::now();
   grow();
   std::vector<double> sum(problem_->num_features(), 0.0);
   for (size_t m = 0; m < per_mdp_.size(); ++m) {
-    if (Status s = solve_in(m, w); !s) return Error{s.error()};
+    if (Status s = solve_in(m, w); !s) {
+      forget(policy_id);  // a failed or cancelled sum keeps nothing under its id
+      return Error{s.error()};
+    }
     keep(m, policy_id);
     for (size_t i = 0; i < problem_->num_examples(); ++i) {
       if (static_cast<size_t>(problem_->mdp_of(i)) != m) continue;

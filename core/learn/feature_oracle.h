@@ -43,6 +43,9 @@ class FeatureOracle {
   double solve_seconds() const { return solve_seconds_; }  // cumulative, solves + mu
   int solves() const { return solves_; }                   // MDP solves so far
   size_t stored_policy_bytes() const { return stored_bytes_; }
+  // The flag every solve checks (SolveParams::cancel): a cancelled sum_mu fails with
+  // kSolveCancelled, keeps nothing, and leaves the oracle usable.
+  void set_cancel(const std::atomic<bool>* cancel) { params_.solve.cancel = cancel; }
 
  private:
   struct PerMdp {
@@ -54,6 +57,7 @@ class FeatureOracle {
   Status solve_in(size_t mdp, std::span<const double> w);
   const Policy* kept_policy(size_t mdp, int policy_id) const;
   void keep(size_t mdp, int policy_id);
+  void forget(int policy_id);
   void grow();  // new MDPs in the problem
 
   const LearningProblem* problem_;

@@ -81,6 +81,7 @@ std::string_view to_string(StopReason reason) {
 Learner::Learner(LearningProblem problem, const LearnerOptions& options)
     : problem_(std::move(problem)), options_(options), oracle_(problem_, options.oracle) {
   assert(options.validate(problem_.num_features()).ok());
+  oracle_.set_cancel(options.stop.cancel);
 }
 
 double Learner::scale() const { return std::max(problem_.mu_scale(), 1e-300); }
@@ -134,6 +135,11 @@ bool Learner::step() {
   const double dt = seconds_since(t);
   seconds_ += dt;
   segment_seconds_ += dt;
+  if (!outcome && stop.cancel && stop.cancel->load(std::memory_order_relaxed)) {
+    // Cancelled inside a solve: the iteration did not happen, every result so far stands.
+    stop_ = StopReason::kCancelled;
+    return false;
+  }
   if (!outcome) {
     stop_ = StopReason::kFailed;
     error_ = outcome.error();
@@ -215,6 +221,7 @@ Status Learner::add_examples(std::vector<Example> more) {
 Status Learner::set_stop_criteria(const StopCriteria& stop) {
   if (Status s = stop.validate(); !s) return s;
   options_.stop = stop;
+  oracle_.set_cancel(stop.cancel);
   if (stop_ != StopReason::kFailed && stop_ != StopReason::kConverged &&
       stop_ != StopReason::kCertified) {
     stop_ = StopReason::kRunning;

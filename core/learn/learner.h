@@ -14,7 +14,8 @@
 //   - max_iterations; patience (that many iterations without a better best distance);
 //   - time_budget_seconds (time spent inside step(), so a paused UI does not use it up);
 //   - target_distance (the best distance is at or below it);
-//   - cancel (an atomic flag set by another thread).
+//   - cancel (an atomic flag set by another thread), checked before each iteration and by the
+//     solver between its passes (optimal_policy.h), so a running solve stops within one pass.
 // A failure (a solver or hull error) stops with kFailed and error().
 //
 // Every learner's answer, like the paper's (Section 4.3, "return the w whose mu is closest"), is

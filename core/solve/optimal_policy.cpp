@@ -102,7 +102,8 @@ struct SolveState {
   Policy& policy;
   float* slack;
   EvaluationWorkspace& eval;
-  std::vector<StateId>& tied;  // the sweep's states with a margin within tol (ties)
+  std::vector<StateId>& tied;       // the sweep's states with a margin within tol (ties)
+  const std::atomic<bool>* cancel;  // SolveParams::cancel, checked once a block of states
 };
 // How one sweep goes: with margins or not; checking bounds (classes, and the grown bitmap) or
 // not; reading the values' float copy (shadow) or the values only.
@@ -200,6 +201,8 @@ SweepCounts improve(const SolveState& solve, const SweepPlan& plan) {
   EvaluationWorkspace::Node* node = solve.eval.nodes.data();
   uint8_t* mark = solve.eval.marks.data();
   std::atomic<int64_t> changed{0}, looked_at{0}, rechecked{0};
+  const std::atomic<bool>* cancel = solve.cancel;
+  auto stopped = [cancel] { return cancel != nullptr && cancel->load(std::memory_order_relaxed); };
   ties.clear();
   std::mutex ties_mutex;
   parallel_for(0, mdp.num_states(), [&](int64_t b, int64_t e) {
@@ -353,6 +356,7 @@ SweepCounts improve(const SolveState& solve, const SweepPlan& plan) {
     };
     if (classes == nullptr) {
       for (int64_t from = b; from < e; from += kBlock) {
+        if (stopped()) break;  // cancelled: the sweep ends early (the solve fails)
         const int64_t to = std::min(e, from + kBlock);
         for (int64_t s = from; s < to; ++s) process(static_cast<StateId>(s));
         finish_block();
@@ -365,6 +369,7 @@ SweepCounts improve(const SolveState& solve, const SweepPlan& plan) {
       // was slower than inline; 8 ahead 3 % faster than 4).
       StateId left[kBlock];
       for (int64_t from = b; from < e; from += kBlock) {
+        if (stopped()) break;  // cancelled: the sweep ends early (the solve fails)
         const int64_t to = std::min(e, from + kBlock);
         int64_t num_left = 0;
         for (int64_t s = from; s < to; ++s) {
@@ -433,8 +438,11 @@ void mark_grown(const LargeVector<uint8_t>& classes, std::vector<uint64_t>& bits
 // arbitrary action), and every state's node gets its action's reward and successor.
 // *same_graph: every successor was the one its node held (a warm re-solve's policy graph, when
 // the last evaluation was of it). Returns max_e |r(e)|.
+// A cancel (checked once a block) ends the pass early; the caller then fails the solve, and a
+// cold one sets every action to 0 so the policy stays valid.
 double start_pass(const Mdp& mdp, const RewardRange& rewards, double* r, Policy& policy,
-                  bool myopic, EvaluationWorkspace& eval, bool* same_graph) {
+                  bool myopic, EvaluationWorkspace& eval, bool* same_graph,
+                  const std::atomic<bool>* cancel) {
   const uint64_t* offsets = mdp.row_offsets().data();
   const StateId* next = mdp.next_states().data();
   EvaluationWorkspace::Node* node = eval.nodes.data();
@@ -446,6 +454,7 @@ double start_pass(const Mdp& mdp, const RewardRange& rewards, double* r, Policy&
     double local_max = 0.0;
     bool local_same = true;
     for (int64_t from = b; from < e; from += kBlock) {
+      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) break;
       const int64_t to = std::min(e, from + kBlock);
       local_max = std::max(local_max, rewards(static_cast<int64_t>(offsets[from]),
                                               static_cast<int64_t>(offsets[to]), r));
@@ -499,12 +508,29 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   auto t = Clock::now();
   ws.prepare(mdp);
   bool same_graph = false;
-  const double max_reward = start_pass(mdp, RewardRange(mdp, w), ws.edge_rewards.data(),
-                                       solution.policy, !warm, ws.evaluation, &same_graph);
+  const double max_reward =
+      start_pass(mdp, RewardRange(mdp, w), ws.edge_rewards.data(), solution.policy, !warm,
+                 ws.evaluation, &same_graph, params.cancel);
   const double tol = params.tie_tolerance * max_reward / (1.0 - mdp.gamma());
   const double* r = ws.edge_rewards.data();
   solution.reward_seconds = since(t);
 
+  auto cancelled = [&] {
+    return params.cancel != nullptr && params.cancel->load(std::memory_order_relaxed);
+  };
+  // A sweep leaves nodes, marks and raises (in the in-degree fields) for an evaluation that a
+  // cancel skips: the next solve must not reuse the last order, and find every mark and
+  // in-degree 0, as after an evaluation.
+  auto abandon = [&] {
+    ws.evaluation.has_order = false;
+    std::fill(ws.evaluation.marks.begin(), ws.evaluation.marks.end(), uint8_t{0});
+    for (EvaluationWorkspace::Node& node : ws.evaluation.nodes) node.indegree = 0;
+    return Error{std::string(kSolveCancelled)};
+  };
+  if (cancelled()) {
+    if (!warm) std::fill(solution.policy.begin(), solution.policy.end(), 0);
+    return abandon();
+  }
   {
     const auto te = Clock::now();
     evaluate_refilled(mdp.gamma(), solution.values, ws.evaluation, same_graph);
@@ -558,7 +584,8 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
                          solution.policy,
                          ws.slack.data(),
                          ws.evaluation,
-                         ws.tied};
+                         ws.tied,
+                         params.cancel};
   double largest_growth = INFINITY;
   // Since the tie rule's last answer, only its picks changed the policy.
   bool only_picks_since = false;
@@ -566,6 +593,7 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   int64_t switched = n;
   int iterations = 0;
   while (true) {
+    if (cancelled()) return abandon();
     if (iterations == params.max_iterations) {
       return Error{"policy iteration did not converge in " + std::to_string(iterations) +
                    " sweeps (raise max_iterations)"};
@@ -597,6 +625,7 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
     solution.states_processed += counts.processed;
     solution.states_rechecked += counts.rechecked;
     solution.improvement_seconds += since(t);
+    if (cancelled()) return abandon();  // the sweep may have ended early
     if (switched == 0) {
       if (!margins) {
         // No ties listed: a sweep with margins decides (the policy is unchanged; no sweep
@@ -605,6 +634,7 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
         continue;
       }
       if (ws.tied.empty() || solution.tie_rounds == kMaxTieRounds) break;
+      if (cancelled()) return abandon();
       // V is optimal up to tol: the tie rule picks among the optimal actions. Its picks may
       // take actions up to tol below the best, which moves values by up to tol / (1 - gamma)
       // and can turn a near-tie elsewhere into a switch, or change the candidates: they are
@@ -632,6 +662,7 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
     } else {
       only_picks_since = false;
     }
+    if (cancelled()) return abandon();
     const auto te = Clock::now();
     // Growth classes only for a sweep that will check them.
     classified = switched < check_below && margins;

@@ -29,7 +29,9 @@
 // Parallel: the reward pass and the improvement sweeps run on worker_count() threads, and so do
 // evaluations of 65,536 states or more (policy_evaluation.h).
 
+#include <atomic>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "core/mdp/mdp.h"
@@ -48,6 +50,11 @@ struct SolveParams {
   std::vector<int> feature_priority;
   // Safety stop for the improvement loop. Policy iteration on these MDPs takes tens of sweeps.
   int max_iterations = 10000;
+  // Set by another thread to stop the solve: checked before every sweep, every evaluation and
+  // the tie rule (passes of 35-60 ms at 1 M states), so a cancel returns within about one
+  // pass. The solve then fails with kSolveCancelled; its Solution holds a valid policy (no
+  // answer: a warm start may begin from it) and the workspace stays usable.
+  const std::atomic<bool>* cancel = nullptr;
 
   Status validate(const Mdp& mdp) const;
 };
@@ -88,6 +95,10 @@ struct SolveWorkspace {
   // a warm re-solve); solve_into does it on first use otherwise.
   void prepare(const Mdp& mdp);
 };
+
+// The error of a cancelled solve (SolveParams::cancel).
+inline constexpr std::string_view kSolveCancelled = "solve cancelled";
+inline bool is_cancelled(const Status& s) { return !s && s.error() == kSolveCancelled; }
 
 // Cold solve.
 Result<Solution> solve(const Mdp& mdp, std::span<const double> w, const SolveParams& params = {});

@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <chrono>
+#include <thread>
+
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -209,4 +212,42 @@ TEST_CASE("new stop criteria let a stopped learner go on", "[learn][learner]") {
   run(*l);
   CHECK(l->result().iterations >= 3);
   CHECK(l->result().iterations <= 5);
+}
+
+TEST_CASE("a cancel during a solve stops the learner with its best result intact",
+          "[learn][learner]") {
+  // 150,000 states: each solve takes long enough that a cancel from another thread lands in
+  // it. The learner stops as cancelled (not failed), keeps what it had, and resumes to the
+  // same answer as a learner never cancelled.
+  const Mdp mdp = random_mdp(150000, 6, 4, 5, 0.95);
+  const std::vector<Example> ex = {{&mdp, random_walk(mdp, 0, 200, 5), "walk"}};
+  LearnerOptions o;
+  o.stop.max_iterations = 8;
+  std::unique_ptr<Learner> plain = learner_of(Algorithm::kConvex, problem_of(ex), o);
+  run(*plain);
+  std::atomic<bool> cancel{false};
+  o.stop.cancel = &cancel;
+  std::unique_ptr<Learner> l = learner_of(Algorithm::kConvex, problem_of(ex), o);
+  for (int i = 0; i < 3; ++i) REQUIRE(l->step());
+  const LearnerResult before = l->result();
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(3));
+    cancel = true;
+  });
+  const bool stepped = l->step();
+  canceller.join();
+  if (!stepped) {  // cancelled inside the solve (a loaded host may let the solve finish first)
+    CHECK(l->stop_reason() == StopReason::kCancelled);
+    CHECK(l->error().empty());
+    CHECK(l->result().w == before.w);
+    CHECK(l->result().distance == before.distance);
+    CHECK(l->history().size() == 3);
+  }
+  cancel = false;
+  StopCriteria again = o.stop;
+  again.max_iterations = 8 - static_cast<int>(l->history().size());
+  REQUIRE(l->set_stop_criteria(again).ok());
+  run(*l);
+  CHECK(l->result().iterations == plain->result().iterations);
+  CHECK(l->result().distance == Approx(plain->result().distance).margin(1e-12));
 }
