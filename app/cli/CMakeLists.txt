@@ -38,5 +38,6 @@ target_sources(styleirl_cli PRIVATE
   learn_command.cpp
   compare_command.cpp
   bench_learn_command.cpp
+  bench_grid_command.cpp
 )
 # End of learners.

@@ -157,7 +157,11 @@ Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out) 
         << ", \"geometry_seconds\": " << json_number(r.geometry_seconds)
         << ", \"geometry_fraction\": "
         << json_number(r.solve_seconds > 0 ? r.geometry_seconds / r.solve_seconds : 0.0)
-        << ", \"solves\": " << learner.oracle().solves();
+        << ", \"solves\": " << learner.oracle().solves()
+        << ", \"certified\": " << (r.certified ? "true" : "false")
+        << ", \"tie_solves\": " << learner.oracle().tie_solves()
+        << ", \"tie_evaluations\": " << learner.oracle().tie_evaluations()
+        << ", \"tie_seconds\": " << json_number(learner.oracle().tie_seconds());
     if (!r.mixture.empty()) out << ", \"mixture_distance\": " << json_number(r.mixture_distance);
     if (const auto* convex = dynamic_cast<const ConvexLearner*>(&learner)) {
       out << ", \"span_dimension\": " << convex->span_dimension();

@@ -63,6 +63,11 @@ const std::vector<Command>& commands() {
        "each learner on a random MDP with a random-walk (or styled) expert (one JSON line per "
        "learner)",
        run_bench_learn},
+      {{"bench", "grid"},
+       "bench grid [--seed S] [--expert noisy|walker|mixed] [--max-iter N] [--no-exhaustive]",
+       "Convex AL's certified stop against exhaustive enumeration on a 12 x 12 region grid "
+       "(one JSON line)",
+       run_bench_grid},
       {{"motion", "info"},
        "motion info FILE... [--units U] [--up AXIS] [--keep-tpose] ...",
        "per file, one JSON line: joints, frames, fps, seconds, units, scale, root travel, speed",

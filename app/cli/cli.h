@@ -29,5 +29,6 @@ Status run_motion_play(const std::vector<std::string>& args, std::ostream& out);
 Status run_learn(const std::vector<std::string>& args, std::ostream& out);
 Status run_compare(const std::vector<std::string>& args, std::ostream& out);
 Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out);
+Status run_bench_grid(const std::vector<std::string>& args, std::ostream& out);
 
 }  // namespace styleirl::cli

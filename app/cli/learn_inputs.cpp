@@ -37,7 +37,9 @@ Result<LearnInputs> read_learn_inputs(const Options& o) {
   Result<int64_t> max_iter = o.integer("max-iter", 200, 1, 1000000);
   if (!max_iter) return Error{max_iter.error()};
   options.stop.max_iterations = static_cast<int>(*max_iter);
-  Result<int64_t> patience = o.integer("patience", 0, 0, 1000000);
+  // A fallback for a raised --max-iter: longer than the gaps measured between the best answer
+  // and the certificate on region grids (19-513 iterations, docs/learners.md).
+  Result<int64_t> patience = o.integer("patience", 600, 0, 1000000);
   if (!patience) return Error{patience.error()};
   options.stop.patience = static_cast<int>(*patience);
   Result<double> budget = o.real("time-budget", 0.0);

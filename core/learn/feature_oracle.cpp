@@ -58,6 +58,9 @@ Status FeatureOracle::solve_in(size_t mdp, std::span<const double> w) {
   }
   m.has_solution = true;
   ++solves_;
+  tie_solves_ += m.solution.tie_solves;
+  tie_evaluations_ += m.solution.tie_evaluations;
+  tie_seconds_ += m.solution.tie_seconds;
   return {};
 }
 

@@ -42,6 +42,11 @@ class FeatureOracle {
 
   double solve_seconds() const { return solve_seconds_; }  // cumulative, solves + mu
   int solves() const { return solves_; }                   // MDP solves so far
+  // Of those solves, the tie rule's part (optimal_policy.h): restricted solves (one feature
+  // each), their evaluations, and their seconds.
+  int tie_solves() const { return tie_solves_; }
+  int tie_evaluations() const { return tie_evaluations_; }
+  double tie_seconds() const { return tie_seconds_; }
   size_t stored_policy_bytes() const { return stored_bytes_; }
   // The flag every solve checks (SolveParams::cancel): a cancelled sum_mu fails with
   // kSolveCancelled, keeps nothing, and leaves the oracle usable.
@@ -65,6 +70,8 @@ class FeatureOracle {
   std::vector<PerMdp> per_mdp_;
   double solve_seconds_ = 0.0;
   int solves_ = 0;
+  int tie_solves_ = 0, tie_evaluations_ = 0;
+  double tie_seconds_ = 0.0;
   size_t stored_bytes_ = 0;
 };
 
