@@ -200,7 +200,10 @@ Status run_bench_grid(const std::vector<std::string>& args, std::ostream& out) {
         << "certified\": " << (r.certified ? "true" : "false") << ", \"" << p
         << "seconds\": " << json_number(r.seconds) << ", \"" << p
         << "forced_saturations\": " << convex.forced_saturations() << ", \"" << p
-        << "claim\": " << convex.certifying_claim();
+        << "claim\": " << convex.certifying_claim() << ", \"" << p
+        << "solve_seconds\": " << json_number(r.solve_seconds) << ", \"" << p
+        << "tie_solves\": " << convex.oracle().tie_solves() << ", \"" << p
+        << "tie_seconds\": " << json_number(convex.oracle().tie_seconds());
   }
   if (!o->flag("no-exhaustive")) {
     out << ", \"same_answer\": "

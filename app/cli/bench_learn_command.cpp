@@ -58,7 +58,7 @@ std::string mb(size_t bytes) { return json_number(static_cast<double>(bytes) / 1
 Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out) {
   Result<Options> o = Options::parse(args,
                                      {"states", "actions", "features", "seed", "gamma", "max-iter",
-                                      "patience", "length", "learners", "expert"},
+                                      "patience", "length", "learners", "expert", "quantize"},
                                      {"refine"});
   if (!o) return Error{o.error()};
   RandomMdpSpec defaults;

@@ -59,7 +59,7 @@ const std::vector<Command>& commands() {
        run_compare},
       {{"bench", "learn"},
        "bench learn --states N --actions A --features K [--seed S] [--gamma G] [--max-iter N] "
-       "[--patience N] [--learners L1,...] [--expert walk|styled] [--refine]",
+       "[--patience N] [--learners L1,...] [--expert walk|styled] [--quantize Q] [--refine]",
        "each learner on a random MDP with a random-walk (or styled) expert (one JSON line per "
        "learner)",
        run_bench_learn},

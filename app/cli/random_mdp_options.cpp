@@ -22,6 +22,10 @@ Result<RandomMdpSpec> random_mdp_spec(const Options& o, const RandomMdpSpec& def
   spec.features = static_cast<int>(*features);
   spec.seed = static_cast<uint64_t>(*seed);
   spec.gamma = *gamma;
+  // --quantize Q: features rounded to multiples of 1/Q (exact ties for the tie rule).
+  Result<int64_t> quantize = o.integer("quantize", defaults.quantize, 0, 1000000);
+  if (!quantize) return Error{quantize.error()};
+  spec.quantize = static_cast<int>(*quantize);
   if (Status s = spec.validate(); !s) return Error{s.error()};
   return spec;
 }
