@@ -31,7 +31,8 @@ styleirl_core_module(styleirl_mdp
 
 styleirl_core_module(styleirl_solve
   SOURCES solve/rewards.cpp solve/policy_evaluation.cpp solve/incremental_evaluation.cpp
-          solve/optimal_policy.cpp solve/feature_expectations.cpp solve/rollout.cpp
+          solve/optimal_policy.cpp solve/lexicographic_ties.cpp solve/feature_expectations.cpp
+          solve/rollout.cpp
   DEPS styleirl_mdp Eigen3::Eigen)
 
 styleirl_core_module(styleirl_learn

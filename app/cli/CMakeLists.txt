@@ -5,6 +5,7 @@ add_library(styleirl_cli STATIC
   json_output.cpp
   grid_world_example.cpp
   solve_command.cpp
+  solve_options.cpp
   blend_command.cpp
   mu_command.cpp
   convert_command.cpp
@@ -39,5 +40,6 @@ target_sources(styleirl_cli PRIVATE
   learn_command.cpp
   compare_command.cpp
   bench_learn_command.cpp
+  bench_grid_command.cpp
 )
 # End of learners.

@@ -58,7 +58,7 @@ std::string mb(size_t bytes) { return json_number(static_cast<double>(bytes) / 1
 Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out) {
   Result<Options> o = Options::parse(args,
                                      {"states", "actions", "features", "seed", "gamma", "max-iter",
-                                      "patience", "length", "learners", "expert"},
+                                      "patience", "length", "learners", "expert", "quantize"},
                                      {"refine"});
   if (!o) return Error{o.error()};
   RandomMdpSpec defaults;
@@ -157,7 +157,11 @@ Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out) 
         << ", \"geometry_seconds\": " << json_number(r.geometry_seconds)
         << ", \"geometry_fraction\": "
         << json_number(r.solve_seconds > 0 ? r.geometry_seconds / r.solve_seconds : 0.0)
-        << ", \"solves\": " << learner.oracle().solves();
+        << ", \"solves\": " << learner.oracle().solves()
+        << ", \"certified\": " << (r.certified ? "true" : "false")
+        << ", \"tie_solves\": " << learner.oracle().tie_solves()
+        << ", \"tie_evaluations\": " << learner.oracle().tie_evaluations()
+        << ", \"tie_seconds\": " << json_number(learner.oracle().tie_seconds());
     if (!r.mixture.empty()) out << ", \"mixture_distance\": " << json_number(r.mixture_distance);
     if (const auto* convex = dynamic_cast<const ConvexLearner*>(&learner)) {
       out << ", \"span_dimension\": " << convex->span_dimension();

@@ -60,6 +60,8 @@ std::string_view to_string(StopReason reason) {
       return "running";
     case StopReason::kConverged:
       return "converged";
+    case StopReason::kCertified:
+      return "certified";
     case StopReason::kMaxIterations:
       return "max_iterations";
     case StopReason::kPatience:
@@ -79,6 +81,7 @@ std::string_view to_string(StopReason reason) {
 Learner::Learner(LearningProblem problem, const LearnerOptions& options)
     : problem_(std::move(problem)), options_(options), oracle_(problem_, options.oracle) {
   assert(options.validate(problem_.num_features()).ok());
+  oracle_.set_cancel(options.stop.cancel);
 }
 
 double Learner::scale() const { return std::max(problem_.mu_scale(), 1e-300); }
@@ -132,6 +135,11 @@ bool Learner::step() {
   const double dt = seconds_since(t);
   seconds_ += dt;
   segment_seconds_ += dt;
+  if (!outcome && stop.cancel && stop.cancel->load(std::memory_order_relaxed)) {
+    // Cancelled inside a solve: the iteration did not happen, every result so far stands.
+    stop_ = StopReason::kCancelled;
+    return false;
+  }
   if (!outcome) {
     stop_ = StopReason::kFailed;
     error_ = outcome.error();
@@ -148,6 +156,7 @@ bool Learner::step() {
     return false;
   }
   if (*outcome == Outcome::kFinished) stop_ = StopReason::kConverged;
+  if (*outcome == Outcome::kCertified) stop_ = StopReason::kCertified;
   return solved_this_step_;
 }
 
@@ -212,7 +221,11 @@ Status Learner::add_examples(std::vector<Example> more) {
 Status Learner::set_stop_criteria(const StopCriteria& stop) {
   if (Status s = stop.validate(); !s) return s;
   options_.stop = stop;
-  if (stop_ != StopReason::kFailed && stop_ != StopReason::kConverged) stop_ = StopReason::kRunning;
+  oracle_.set_cancel(stop.cancel);
+  if (stop_ != StopReason::kFailed && stop_ != StopReason::kConverged &&
+      stop_ != StopReason::kCertified) {
+    stop_ = StopReason::kRunning;
+  }
   segment_start_ = iterations_;
   last_improvement_ = iterations_;
   segment_seconds_ = 0.0;
@@ -235,6 +248,8 @@ LearnerResult Learner::result() const {
   r.solve_seconds = oracle_.solve_seconds();
   r.geometry_seconds = geometry_seconds_;
   fill_mixture(r);
+  r.certified =
+      (stop_ == StopReason::kConverged || stop_ == StopReason::kCertified) && proves_answer();
   return r;
 }
 
