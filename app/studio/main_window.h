@@ -1,0 +1,114 @@
+#pragma once
+// MainWindow: the studio's window (after Tiled's): the viewport in the centre, docks for the
+// project's environments, examples and styles, an inspector, the clip browser, the undo
+// history and the log around it, a playback bar under it. It holds one ProjectDocument at a
+// time and rebinds the docks when it changes; the docks only observe the document.
+//
+// The dock layout is saved in QSettings when the window closes and restored when it opens;
+// View > Reset Layout brings back the built-in one. File errors show in a message box (not
+// modal, so nothing waits on it), the log and the status bar.
+
+#include <memory>
+
+#include <QMainWindow>
+#include <QMessageBox>
+#include <QPointer>
+
+#include "app/studio/project_document.h"
+
+class QLabel;
+
+class QProgressBar;
+
+namespace styleirl::studio {
+
+class ClipBrowserDock;
+class EnvironmentsDock;
+class ExamplesDock;
+class InspectorDock;
+class LogDock;
+class MotionController;
+class Playback;
+class PlaybackBar;
+class SectionDock;
+class StudioLog;
+class StylesDock;
+class UndoDock;
+class ViewportWidget;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Opens a project file; as_copy keeps no file name (the read-only demo). False when it could
+  // not be opened: the message is shown and the current project stays.
+  bool open_project(const QString& path, bool as_copy = false);
+  bool open_demo();
+  void new_project();
+  // Saves to path; false (with the message shown) when the save failed.
+  bool save_project_as(const QString& path);
+  // Without prompts (for --screenshot, --bench-frames and tests): unsaved changes are kept in
+  // memory and closing does not ask.
+  void set_interactive(bool on) { interactive_ = on; }
+
+  ProjectDocument* document() const { return doc_.get(); }
+  ViewportWidget* viewport() const { return viewport_; }
+  Playback* playback() const { return playback_; }
+  MotionController* motion() const { return motion_; }
+  StudioLog* log() const { return log_; }
+  ClipBrowserDock* clip_browser() const { return clips_dock_; }
+  QString last_error() const { return last_error_; }
+  QMessageBox* error_box() const { return error_box_; }
+  void reset_layout();
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void create_actions();
+  void create_menus();
+  void create_docks();
+  void set_document(std::unique_ptr<ProjectDocument> doc);
+  void update_title();
+  void show_error(const QString& title, const QString& text);
+  void on_item_selected(int section, int row);
+  void apply_settings(const ProjectSettings& s);
+  // File menu (main_window_file.cpp).
+  bool maybe_save();
+  void open_dialog();
+  bool save();
+  bool save_as_dialog();
+  void add_recent(const QString& path);
+  void update_recent_menu();
+
+  std::unique_ptr<ProjectDocument> doc_;
+  StudioLog* log_;
+  Playback* playback_;
+  MotionController* motion_;
+  ViewportWidget* viewport_;
+  PlaybackBar* playback_bar_ = nullptr;
+  EnvironmentsDock* environments_dock_ = nullptr;
+  ExamplesDock* examples_dock_ = nullptr;
+  StylesDock* styles_dock_ = nullptr;
+  InspectorDock* inspector_dock_ = nullptr;
+  ClipBrowserDock* clips_dock_ = nullptr;
+  UndoDock* undo_dock_ = nullptr;
+  LogDock* log_dock_ = nullptr;
+  QLabel* status_label_ = nullptr;
+  QProgressBar* busy_ = nullptr;
+  QByteArray default_state_;
+  QString last_error_;
+  QPointer<QMessageBox> error_box_;
+  bool interactive_ = true;
+  ProjectSettings applied_;  // the settings the views show
+  struct Actions;
+  std::unique_ptr<Actions> actions_;
+};
+
+// The recent projects, newest first (QSettings).
+QStringList recent_projects();
+
+}  // namespace styleirl::studio

@@ -1,0 +1,82 @@
+#include "app/studio/studio_app.h"
+
+#include <cstdio>
+
+#include <QApplication>
+#include <QFileInfo>
+#include <QSurfaceFormat>
+
+#include "app/studio/automation.h"
+#include "app/studio/main_window.h"
+#include "app/studio/studio_options.h"
+
+namespace styleirl::studio {
+
+void set_default_gl_format() {
+  QSurfaceFormat format;
+  format.setVersion(3, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  format.setStencilBufferSize(8);
+  format.setSamples(0);
+  format.setSwapInterval(0);
+  QSurfaceFormat::setDefaultFormat(format);
+}
+
+namespace {
+
+// The named project, else the last one that still exists, else the demo (as a copy).
+void open_first_project(MainWindow& window, const StudioOptions& o) {
+  if (!o.project.empty()) {
+    if (!window.open_project(QString::fromStdString(o.project))) window.open_demo();
+    return;
+  }
+  const QStringList recent = recent_projects();
+  if (!recent.isEmpty() && QFileInfo::exists(recent.front()) &&
+      window.open_project(recent.front())) {
+    return;
+  }
+  window.open_demo();
+}
+
+}  // namespace
+
+int run_studio(int argc, char** argv) {
+  ParsedOptions parsed = parse_studio_options(argc, argv);
+  if (!parsed.options) {
+    std::fprintf(stderr, "styleirl-studio: %s\n%s\n", parsed.error.c_str(), studio_usage());
+    return 2;
+  }
+  StudioOptions o = *parsed.options;
+  if (o.help) {
+    std::printf("%s\n", studio_usage());
+    return 0;
+  }
+  set_default_gl_format();
+  std::vector<char*> qt_argv;
+  for (std::string& a : o.qt_args) qt_argv.push_back(a.data());
+  int qt_argc = static_cast<int>(qt_argv.size());
+  qt_argv.push_back(nullptr);
+  QApplication app(qt_argc, qt_argv.data());
+  QApplication::setOrganizationName(QStringLiteral("StyleIRL"));
+  QApplication::setApplicationName(QStringLiteral("StyleIRL Studio"));
+  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+
+  MainWindow window;
+  const bool automated = !o.screenshot.empty() || o.bench_frames > 0;
+  window.set_interactive(!automated);
+  if (!o.project.empty() && !QFileInfo::exists(QString::fromStdString(o.project)) && automated) {
+    std::fprintf(stderr, "styleirl-studio: %s: no such project file\n", o.project.c_str());
+    return 2;
+  }
+  open_first_project(window, o);
+  window.show();
+  if (!o.screenshot.empty()) {
+    start_screenshot(window, QString::fromStdString(o.screenshot), o.at_seconds);
+  } else if (o.bench_frames > 0) {
+    start_bench(window, o.bench_frames);
+  }
+  return app.exec();
+}
+
+}  // namespace styleirl::studio

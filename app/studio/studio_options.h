@@ -1,0 +1,32 @@
+#pragma once
+// The studio's own command line, parsed before QApplication exists (QApplication then takes
+// Qt's options, such as -style and -platform, from what is left):
+//   styleirl-studio [PROJECT] [--screenshot FILE [--at SECONDS]] [--bench-frames N]
+// --screenshot renders the main window once the preview plays, at SECONDS into it, writes
+// FILE (PNG) and exits; --bench-frames draws N frames in a 1280x720 viewport and prints one
+// JSON line (fps, frame_ms_p50, frame_ms_p95) before exiting.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace styleirl::studio {
+
+struct StudioOptions {
+  std::string project;  // empty: the last project, or the demo
+  std::string screenshot;
+  double at_seconds = 1.0;
+  int bench_frames = 0;
+  bool help = false;
+  std::vector<std::string> qt_args;  // argv[0] and what is Qt's
+};
+
+struct ParsedOptions {
+  std::optional<StudioOptions> options;
+  std::string error;  // when options is empty
+};
+
+ParsedOptions parse_studio_options(int argc, const char* const* argv);
+const char* studio_usage();
+
+}  // namespace styleirl::studio

@@ -1,0 +1,181 @@
+#include "app/studio/viewport_widget.h"
+
+#include <cmath>
+
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QWheelEvent>
+
+#include "app/studio/playback.h"
+#include "render/picking.h"
+#include "render/scene_builder.h"
+
+namespace styleirl::studio {
+
+ViewportWidget::ViewportWidget(Playback* playback, QWidget* parent)
+    : QOpenGLWidget(parent), playback_(playback) {
+  setMinimumSize(320, 240);
+  setFocusPolicy(Qt::StrongFocus);
+  connect(playback_, &Playback::time_changed, this, qOverload<>(&QWidget::update));
+  connect(playback_, &Playback::path_changed, this, [this] {
+    snap_ = true;
+    update();
+  });
+  connect(this, &QOpenGLWidget::frameSwapped, this, [this] {
+    emit frame_drawn();
+    if (continuous_) update();
+  });
+}
+
+ViewportWidget::~ViewportWidget() {
+  // The context outlives this body (QOpenGLWidget's destructor frees it): free the GL objects
+  // now and stop listening, as the renderer is gone when the context announces its end.
+  if (context()) disconnect(context(), nullptr, this, nullptr);
+  makeCurrent();
+  release_gl();
+  doneCurrent();
+}
+
+void ViewportWidget::release_gl() { renderer_.release(); }
+
+void ViewportWidget::initializeGL() {
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+    makeCurrent();
+    release_gl();
+    doneCurrent();
+  });
+  QString error;
+  if (!renderer_.initialize(&error)) emit gl_failed(tr("OpenGL: %1").arg(error));
+}
+
+render::Scene ViewportWidget::build_scene() const {
+  render::SceneBuilder builder;
+  render::Grid grid;
+  grid.cell = static_cast<float>(grid_cell_);
+  grid.half_cells = std::max(8, static_cast<int>(std::ceil(12.0 / grid_cell_)));
+  const float major = grid.cell * static_cast<float>(grid.major_every);
+  grid.centre = {std::round(camera_.target.x() / major) * major,
+                 std::round(camera_.target.z() / major) * major};
+  builder.set_grid(grid).set_shadows(shadows_);
+  add_shapes(shapes_, builder);
+  if (const ClipPathPtr& path = playback_->path()) {
+    const std::vector<Eigen::Vector3d> positions = playback_->world_positions();
+    (void)builder.add_character(path->motion().skeleton, positions);
+  }
+  return builder.take();
+}
+
+void ViewportWidget::update_follow() {
+  const double dt =
+      frame_timer_.isValid() ? static_cast<double>(frame_timer_.restart()) * 1e-3 : 0.0;
+  if (!frame_timer_.isValid()) frame_timer_.start();
+  if (!follow_ || !playback_->path()) return;
+  const std::vector<Eigen::Vector3d> p = playback_->world_positions();
+  const Eigen::Vector3f root = p.front().cast<float>();
+  const float fraction = snap_ ? 1.0f : static_cast<float>(1.0 - std::exp(-3.0 * dt));
+  camera_.follow(root, fraction);
+  snap_ = false;
+}
+
+void ViewportWidget::snap_camera() {
+  snap_ = true;
+  update_follow();
+}
+
+void ViewportWidget::paintGL() {
+  playback_->tick();
+  update_follow();
+  const qreal dpr = devicePixelRatioF();
+  renderer_.draw(build_scene(), camera_, static_cast<int>(std::lround(width() * dpr)),
+                 static_cast<int>(std::lround(height() * dpr)));
+}
+
+void ViewportWidget::set_continuous(bool on) {
+  continuous_ = on;
+  if (on) update();
+}
+
+void ViewportWidget::set_environment(const EnvironmentShapes& shapes) {
+  shapes_ = shapes;
+  update();
+}
+
+void ViewportWidget::set_grid_cell(double metres) {
+  if (metres == grid_cell_ || !(metres > 0)) return;
+  grid_cell_ = metres;
+  update();
+}
+
+void ViewportWidget::set_shadows(bool on) {
+  if (on == shadows_) return;
+  shadows_ = on;
+  update();
+}
+
+void ViewportWidget::set_follow(bool on) {
+  if (on == follow_) return;
+  follow_ = on;
+  snap_ = false;
+  emit follow_changed(on);
+  update();
+}
+
+void ViewportWidget::mousePressEvent(QMouseEvent* event) {
+  press_pos_ = last_pos_ = event->position();
+  dragged_ = false;
+}
+
+void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
+  const QPointF d = event->position() - last_pos_;
+  last_pos_ = event->position();
+  if ((event->position() - press_pos_).manhattanLength() > 3) dragged_ = true;
+  if (event->buttons() & Qt::LeftButton) {
+    camera_.orbit(static_cast<float>(-d.x()) * 0.01f, static_cast<float>(d.y()) * 0.01f);
+  } else if (event->buttons() & (Qt::RightButton | Qt::MiddleButton)) {
+    set_follow(false);
+    const float k = camera_.distance * 0.0015f;
+    camera_.pan(static_cast<float>(-d.x()) * k, static_cast<float>(d.y()) * k);
+  }
+  update();
+}
+
+void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
+  if (!dragged_ && event->button() == Qt::LeftButton) {
+    emit picked(describe_pick(static_cast<float>(event->position().x()),
+                              static_cast<float>(event->position().y())));
+  }
+}
+
+void ViewportWidget::wheelEvent(QWheelEvent* event) {
+  camera_.zoom(std::pow(0.9f, static_cast<float>(event->angleDelta().y()) / 120.0f));
+  update();
+}
+
+QString ViewportWidget::describe_pick(float x, float y) const {
+  const render::Scene scene = build_scene();
+  const render::Ray ray =
+      camera_.ray_through(x, y, static_cast<float>(width()), static_cast<float>(height()));
+  const std::optional<render::Hit> hit = render::pick(scene, ray);
+  if (!hit) return tr("Nothing there");
+  switch (hit->kind) {
+    case render::HitKind::limb: {
+      const int joint = scene.limbs[hit->index].joint;
+      return tr("Joint %1")
+          .arg(QString::fromStdString(playback_->path()->motion().skeleton.names[joint]));
+    }
+    case render::HitKind::box:
+      return scene.boxes[hit->index].kind == render::BoxKind::goal
+                 ? tr("The goal")
+                 : tr("Obstacle %1").arg(scene.boxes[hit->index].item + 1);
+    case render::HitKind::ground:
+      break;
+  }
+  const double cell = grid_cell_;
+  return tr("Ground at x %1 m, z %2 m (cell %3, %4)")
+      .arg(hit->point.x(), 0, 'f', 2)
+      .arg(hit->point.z(), 0, 'f', 2)
+      .arg(static_cast<int>(std::floor(hit->point.x() / cell)))
+      .arg(static_cast<int>(std::floor(hit->point.z() / cell)));
+}
+
+}  // namespace styleirl::studio

@@ -1,0 +1,78 @@
+#pragma once
+// ViewportWidget: the OpenGL view in the window's centre (after Qt's hellogl2). Each frame it
+// samples the playback's pose, builds a render::Scene (the character, the selected
+// environment's obstacles and goal, the ground grid) and draws it with render::GlRenderer. GL
+// objects are made in initializeGL and freed when the context announces its destruction.
+//
+// Mouse: left drag orbits, right or middle drag pans (and stops following), the wheel zooms, a
+// click picks what is under the cursor (in logical pixels, so high-DPI screens pick what they
+// show). The follow camera keeps the character's root in view.
+
+#include <QElapsedTimer>
+#include <QOpenGLWidget>
+
+#include "app/studio/environment_shapes.h"
+#include "render/camera.h"
+#include "render/gl_renderer.h"
+#include "render/scene.h"
+
+namespace styleirl::studio {
+
+class Playback;
+
+class ViewportWidget : public QOpenGLWidget {
+  Q_OBJECT
+
+ public:
+  explicit ViewportWidget(Playback* playback, QWidget* parent = nullptr);
+  ~ViewportWidget() override;
+
+  render::OrbitCamera& camera() { return camera_; }
+  QString gl_renderer() const { return renderer_.renderer_name(); }
+  bool follow() const { return follow_; }
+  // The scene of the current moment, as paintGL draws it.
+  render::Scene build_scene() const;
+  // Renders continuously (the next frame is requested when one is shown): --bench-frames.
+  void set_continuous(bool on);
+  // Puts the camera's target on the character at once (after a seek, or for a screenshot).
+  void snap_camera();
+
+ public slots:
+  void set_environment(const styleirl::studio::EnvironmentShapes& shapes);
+  void set_grid_cell(double metres);
+  void set_shadows(bool on);
+  void set_follow(bool on);
+
+ signals:
+  void follow_changed(bool on);
+  void picked(const QString& description);
+  void gl_failed(const QString& message);
+  void frame_drawn();
+
+ protected:
+  void initializeGL() override;
+  void paintGL() override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+
+ private:
+  void release_gl();
+  void update_follow();
+  QString describe_pick(float x, float y) const;
+
+  Playback* playback_;
+  render::GlRenderer renderer_;
+  render::OrbitCamera camera_;
+  EnvironmentShapes shapes_;
+  double grid_cell_ = 0.5;
+  bool shadows_ = true, follow_ = true, continuous_ = false, snap_ = true;
+  QPointF press_pos_, last_pos_;
+  bool dragged_ = false;
+  QElapsedTimer frame_timer_;
+};
+
+}  // namespace styleirl::studio
+
+Q_DECLARE_METATYPE(styleirl::studio::EnvironmentShapes)
