@@ -115,3 +115,45 @@ add_test(NAME "style: sources match .clang-format"
                  "${STYLEIRL_CLANG_FORMAT}")
 set_tests_properties("style: sources match .clang-format" PROPERTIES LABELS style
                      PASS_REGULAR_EXPRESSION "^format check: [0-9]+ files match")
+
+# render/: the Scene builder, the camera and CPU picking, with no display (labelled render).
+add_executable(styleirl_render_tests render/scene_builder_test.cpp render/picking_test.cpp)
+target_link_libraries(styleirl_render_tests PRIVATE styleirl_render_scene styleirl_catch_main)
+styleirl_warnings(styleirl_render_tests)
+catch_discover_tests(styleirl_render_tests TEST_PREFIX "render: " PROPERTIES LABELS render)
+
+# The studio (labelled studio). Its plain parts need no display; the window's tests run under
+# Xvfb (24-bit, 1600x1000; Qt's offscreen platform has no OpenGL), one at a time so that no two
+# xvfb-run pick the same display.
+add_executable(styleirl_studio_tests studio/project_file_test.cpp studio/playback_test.cpp)
+target_link_libraries(styleirl_studio_tests PRIVATE styleirl_studio_lib styleirl_catch_main)
+target_compile_definitions(styleirl_studio_tests PRIVATE STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+styleirl_warnings(styleirl_studio_tests)
+catch_discover_tests(styleirl_studio_tests TEST_PREFIX "studio: " PROPERTIES LABELS studio)
+
+add_executable(styleirl_studio_gui_tests studio/studio_gui_test.cpp)
+set_target_properties(styleirl_studio_gui_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(styleirl_studio_gui_tests PRIVATE styleirl_studio_lib Qt6::Test)
+styleirl_warnings(styleirl_studio_gui_tests)
+find_program(STYLEIRL_XVFB_RUN xvfb-run REQUIRED)
+set(STYLEIRL_XVFB ${STYLEIRL_XVFB_RUN} -a -s "-screen 0 1600x1000x24")
+foreach(case opensDemoProject viewportDrawsTheCharacter playAndStepChangeThePose
+        clipBrowserPlaysTheSelectedClip settingsEditsAreUndoable saveAndReopenLoseNothing
+        corruptFileGivesAMessageAndLosesNothing aLockedProjectIsRefused layoutResets)
+  add_test(NAME "studio: window: ${case}"
+           COMMAND ${STYLEIRL_XVFB} $<TARGET_FILE:styleirl_studio_gui_tests> ${case})
+  set_tests_properties("studio: window: ${case}" PROPERTIES LABELS studio RESOURCE_LOCK xvfb
+                       FAIL_REGULAR_EXPRESSION "FAIL!|Totals: [0-9]+ passed, [1-9]")
+endforeach()
+
+# The binary: --screenshot writes a picture and exits 0; a bad option exits 2 naming it.
+add_test(NAME "studio: binary takes a screenshot"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/studio/screenshot_check.sh ${STYLEIRL_XVFB_RUN}
+                 $<TARGET_FILE:styleirl-studio> ${CMAKE_CURRENT_BINARY_DIR}/studio_screenshot.png)
+set_tests_properties("studio: binary takes a screenshot" PROPERTIES LABELS studio
+                     RESOURCE_LOCK xvfb PASS_REGULAR_EXPRESSION "written"
+                     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/studio_config")
+add_test(NAME "studio: binary refuses an unknown option"
+         COMMAND sh -c "$0 --preview-styl x 2>&1; echo exit=$?" $<TARGET_FILE:styleirl-studio>)
+set_tests_properties("studio: binary refuses an unknown option" PROPERTIES LABELS studio
+                     PASS_REGULAR_EXPRESSION "^styleirl-studio: unknown option --preview-styl[^\n]*\n[^\n]*\nexit=2\n$")
