@@ -139,7 +139,8 @@ find_program(STYLEIRL_XVFB_RUN xvfb-run REQUIRED)
 set(STYLEIRL_XVFB ${STYLEIRL_XVFB_RUN} -a -s "-screen 0 1600x1000x24")
 foreach(case opensDemoProject viewportDrawsTheCharacter playAndStepChangeThePose
         clipBrowserPlaysTheSelectedClip settingsEditsAreUndoable saveAndReopenLoseNothing
-        corruptFileGivesAMessageAndLosesNothing aLockedProjectIsRefused layoutResets)
+        corruptFileGivesAMessageAndLosesNothing aLockedProjectIsRefused aboutNamesEveryLicence
+        layoutResets)
   add_test(NAME "studio: window: ${case}"
            COMMAND ${STYLEIRL_XVFB} $<TARGET_FILE:styleirl_studio_gui_tests> ${case})
   set_tests_properties("studio: window: ${case}" PROPERTIES LABELS studio RESOURCE_LOCK xvfb
@@ -153,6 +154,13 @@ add_test(NAME "studio: binary takes a screenshot"
 set_tests_properties("studio: binary takes a screenshot" PROPERTIES LABELS studio
                      RESOURCE_LOCK xvfb PASS_REGULAR_EXPRESSION "written"
                      ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/studio_config")
+add_test(NAME "studio: binary refuses an unknown environment"
+         COMMAND sh -c "$0 -a -s '-screen 0 1600x1000x24' $1 --environment Nowhere --screenshot x.png 2>&1; echo exit=$?"
+                 ${STYLEIRL_XVFB_RUN} $<TARGET_FILE:styleirl-studio>)
+set_tests_properties("studio: binary refuses an unknown environment" PROPERTIES LABELS studio
+                     RESOURCE_LOCK xvfb
+                     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/studio_config"
+                     PASS_REGULAR_EXPRESSION "no environment called \"Nowhere\" \\(it has: Open ground, Obstacle map\\)\nexit=2\n$")
 add_test(NAME "studio: binary refuses an unknown option"
          COMMAND sh -c "$0 --preview-styl x 2>&1; echo exit=$?" $<TARGET_FILE:styleirl-studio>)
 set_tests_properties("studio: binary refuses an unknown option" PROPERTIES LABELS studio

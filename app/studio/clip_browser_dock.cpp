@@ -68,7 +68,7 @@ void ClipBrowserDock::fill() {
       continue;
     }
     auto* item = new QTreeWidgetItem(clips_, {name, tags, tr("%1 m/s").arg(t.speed_mps, 0, 'f', 2),
-                                              tr("%1°").arg(t.dtheta * 180.0 / M_PI, 0, 'f', 0)});
+                                              tr("%1°").arg(qRound(t.dtheta * 180.0 / M_PI))});
     item->setData(0, Qt::UserRole, c);
   }
   clips_->header()->resizeSections(QHeaderView::ResizeToContents);

@@ -156,6 +156,17 @@ void MainWindow::on_item_selected(int section, int row) {
   }
 }
 
+bool MainWindow::select_environment(const QString& name) {
+  const QVector<ProjectItem>& envs = doc_->data().environments;
+  for (qsizetype i = 0; i < envs.size(); ++i) {
+    if (envs[i].name == name) {
+      environments_dock_->select(static_cast<int>(i));
+      return true;
+    }
+  }
+  return false;
+}
+
 void MainWindow::update_title() {
   if (!doc_) return;
   setWindowTitle(tr("%1[*] — StyleIRL Studio").arg(doc_->display_name()));

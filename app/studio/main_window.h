@@ -50,6 +50,8 @@ class MainWindow : public QMainWindow {
   void new_project();
   // Saves to path; false (with the message shown) when the save failed.
   bool save_project_as(const QString& path);
+  // Shows the project's environment called name in the viewport; false when there is none.
+  bool select_environment(const QString& name);
   // Without prompts (for --screenshot, --bench-frames and tests): unsaved changes are kept in
   // memory and closing does not ask.
   void set_interactive(bool on) { interactive_ = on; }

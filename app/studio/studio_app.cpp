@@ -70,6 +70,14 @@ int run_studio(int argc, char** argv) {
     return 2;
   }
   open_first_project(window, o);
+  if (!o.environment.empty() && !window.select_environment(QString::fromStdString(o.environment))) {
+    QStringList names;
+    for (const ProjectItem& e : window.document()->data().environments) names << e.name;
+    std::fprintf(stderr, "styleirl-studio: %s has no environment called \"%s\" (it has: %s)\n",
+                 qPrintable(window.document()->display_name()), o.environment.c_str(),
+                 qPrintable(names.join(QStringLiteral(", "))));
+    return 2;
+  }
   window.show();
   if (!o.screenshot.empty()) {
     start_screenshot(window, QString::fromStdString(o.screenshot), o.at_seconds);

@@ -59,8 +59,8 @@ bool is_qt_option(const std::string& arg) {
 }  // namespace
 
 const char* studio_usage() {
-  return "usage: styleirl-studio [PROJECT] [--screenshot FILE [--at SECONDS]] "
-         "[--bench-frames N] [Qt options]";
+  return "usage: styleirl-studio [PROJECT] [--environment NAME] [--screenshot FILE "
+         "[--at SECONDS]] [--bench-frames N] [Qt options]";
 }
 
 ParsedOptions parse_studio_options(int argc, const char* const* argv) {
@@ -79,6 +79,10 @@ ParsedOptions parse_studio_options(int argc, const char* const* argv) {
       o.help = true;
     } else if (arg == "--screenshot") {
       if (!value(o.screenshot) || o.screenshot.empty()) return {{}, "--screenshot needs a FILE"};
+    } else if (arg == "--environment") {
+      if (!value(o.environment) || o.environment.empty()) {
+        return {{}, "--environment needs a NAME"};
+      }
     } else if (arg == "--at") {
       if (!value(v) || !parse_double(v, o.at_seconds) || o.at_seconds < 0) {
         return {{}, "--at needs a time in seconds, 0 or more"};

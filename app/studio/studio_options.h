@@ -1,9 +1,11 @@
 #pragma once
 // The studio's own command line, parsed before QApplication exists (QApplication then takes
 // Qt's options, such as -style and -platform, from what is left):
-//   styleirl-studio [PROJECT] [--screenshot FILE [--at SECONDS]] [--bench-frames N]
+//   styleirl-studio [PROJECT] [--environment NAME] [--screenshot FILE [--at SECONDS]]
+//                   [--bench-frames N]
 // --screenshot renders the main window once the preview plays, at SECONDS into it, writes
-// FILE (PNG) and exits; --bench-frames draws N frames in a 1280x720 viewport and prints one
+// FILE (PNG) and exits; --environment shows that environment of the project (exit 2 when it
+// has none of that name); --bench-frames draws N frames in a 1280x720 viewport and prints one
 // JSON line (fps, frame_ms_p50, frame_ms_p95) before exiting.
 
 #include <optional>
@@ -15,6 +17,7 @@ namespace styleirl::studio {
 struct StudioOptions {
   std::string project;  // empty: the last project, or the demo
   std::string screenshot;
+  std::string environment;  // empty: the project's first
   double at_seconds = 1.0;
   int bench_frames = 0;
   bool help = false;

@@ -14,6 +14,7 @@
 #include <QUndoStack>
 
 #include "app/studio/clip_browser_dock.h"
+#include "app/studio/help_dialogs.h"
 #include "app/studio/inspector_dock.h"
 #include "app/studio/main_window.h"
 #include "app/studio/motion_controller.h"
@@ -266,6 +267,16 @@ class StudioGuiTest : public QObject {
     QVERIFY(error.contains(QStringLiteral("open in another StyleIRL Studio")));
     first.reset();
     QVERIFY(ProjectDocument::open(path, false, &error));
+  }
+
+  void aboutNamesEveryLicence() {
+    const QString about = about_text();
+    for (const char* name : {"Qt", "Qhull", "Assimp", "Eigen", "SDL2", "starter motion library"}) {
+      QVERIFY2(about.contains(QLatin1String(name)), name);
+    }
+    for (const char* licence : {"LGPL", "BSD", "Mozilla Public License", "zlib"}) {
+      QVERIFY2(about.contains(QLatin1String(licence)), licence);
+    }
   }
 
   void layoutResets() {
