@@ -16,6 +16,7 @@ option(STYLEIRL_WERROR "Treat compiler warnings as errors" OFF)
 option(STYLEIRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STYLEIRL_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(STYLEIRL_BUILD_TESTS "Build the test suite" ON)
+option(STYLEIRL_STUDIO "Build render/ and the desktop studio (Qt 6, OpenGL)" ON)
 
 include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
@@ -26,10 +27,14 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Qhull REQUIRED)  # reentrant C API (Qhull::qhull_r), used by core/learn
 # render/ (QtGui, QtOpenGL) and app/studio (QtWidgets); QtTest for the studio's tests.
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test)
+if(STYLEIRL_STUDIO)
+  find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test)
+endif()
 
 add_subdirectory(core)
-add_subdirectory(render)
+if(STYLEIRL_STUDIO)
+  add_subdirectory(render)
+endif()
 add_subdirectory(app)
 
 if(STYLEIRL_BUILD_TESTS)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # StyleIRL set-up: installs what is missing (Debian 12 packages), builds, and runs.
 #
-#   ./setup.sh demo    install, build (release), run the bundled demo
+#   ./setup.sh demo    install, build (release), open the studio on the demo project (with no
+#                      display: a screenshot made on Xvfb), then run the command-line demo
 #   ./setup.sh test    install, build (release and sanitizer builds), run the whole test suite
 #   ./setup.sh deps    only install the missing packages
 #   ./setup.sh build   install and build the release preset (executables in build/bin/)
@@ -61,6 +62,16 @@ case "${1:-}" in
   demo)
     install_missing
     build release
+    if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+      say "opening the studio on the demo project: build/bin/styleirl-studio"
+      ./build/bin/styleirl-studio assets/projects/demo.styleirl
+    else
+      shot="$PWD/build/demo-screenshot.png"
+      say "no display (DISPLAY is not set): running the studio on a virtual display (Xvfb)"
+      xvfb-run -a -s "-screen 0 1600x1000x24" ./build/bin/styleirl-studio \
+        assets/projects/demo.styleirl --screenshot "$shot" --at 3 >/dev/null
+      say "the studio's window, 3 s into the demo: $shot"
+    fi
     say "running: build/bin/styleirl demo"
     ./build/bin/styleirl demo
     ;;
@@ -74,7 +85,7 @@ case "${1:-}" in
     ctest --preset asan -j "$(nproc)"
     ;;
   *)
-    sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'
     exit 2
     ;;
 esac

@@ -1,4 +1,6 @@
 add_subdirectory(cli)
 
 # The desktop studio (issue 17): Qt Widgets on render/.
-add_subdirectory(studio)
+if(STYLEIRL_STUDIO)
+  add_subdirectory(studio)
+endif()

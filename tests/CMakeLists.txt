@@ -116,6 +116,7 @@ add_test(NAME "style: sources match .clang-format"
 set_tests_properties("style: sources match .clang-format" PROPERTIES LABELS style
                      PASS_REGULAR_EXPRESSION "^format check: [0-9]+ files match")
 
+if(STYLEIRL_STUDIO)
 # render/: the Scene builder, the camera and CPU picking, with no display (labelled render).
 add_executable(styleirl_render_tests render/scene_builder_test.cpp render/picking_test.cpp)
 target_link_libraries(styleirl_render_tests PRIVATE styleirl_render_scene styleirl_catch_main)
@@ -165,3 +166,4 @@ add_test(NAME "studio: binary refuses an unknown option"
          COMMAND sh -c "$0 --preview-styl x 2>&1; echo exit=$?" $<TARGET_FILE:styleirl-studio>)
 set_tests_properties("studio: binary refuses an unknown option" PROPERTIES LABELS studio
                      PASS_REGULAR_EXPRESSION "^styleirl-studio: unknown option --preview-styl[^\n]*\n[^\n]*\nexit=2\n$")
+endif()

@@ -21,6 +21,9 @@ QString filter() { return MainWindow::tr("StyleIRL projects (*.styleirl)"); }
 }  // namespace
 
 bool MainWindow::open_project(const QString& path, bool as_copy) {
+  // The bundled demo is read-only: it always opens as a copy.
+  const QString demo = QFileInfo(demo_project_path()).canonicalFilePath();
+  if (!demo.isEmpty() && QFileInfo(path).canonicalFilePath() == demo) as_copy = true;
   QString error;
   std::unique_ptr<ProjectDocument> doc = ProjectDocument::open(path, as_copy, &error);
   if (!doc) {
