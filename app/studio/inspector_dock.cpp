@@ -117,7 +117,7 @@ void InspectorDock::show_settings(const ProjectSettings& s) {
 
 void InspectorDock::edit(int setting_id, const QString& text, ProjectSettings s) {
   if (updating_ || !doc_ || s == doc_->data().settings) return;
-  doc_->undo_stack()->push(new ChangeSettings(doc_, s, setting_id, text));
+  doc_->undo_stack()->push(new ChangeSettings(doc_.data(), s, setting_id, text));
 }
 
 void InspectorDock::show_item(const QString& title, const QJsonObject& json) {

@@ -5,8 +5,9 @@
 
 #include <QDockWidget>
 #include <QJsonObject>
+#include <QPointer>
 
-#include "app/studio/project_data.h"
+#include "app/studio/project_document.h"
 
 class QCheckBox;
 class QDoubleSpinBox;
@@ -14,8 +15,6 @@ class QSpinBox;
 class QTreeWidget;
 
 namespace styleirl::studio {
-
-class ProjectDocument;
 
 class InspectorDock : public QDockWidget {
   Q_OBJECT
@@ -34,7 +33,7 @@ class InspectorDock : public QDockWidget {
   void edit(int setting_id, const QString& text, ProjectSettings s);
   QWidget* make_settings_box();
 
-  ProjectDocument* doc_ = nullptr;
+  QPointer<ProjectDocument> doc_;
   QTreeWidget* item_view_ = nullptr;
   QDoubleSpinBox *grid_cell_ = nullptr, *speed_ = nullptr;
   QSpinBox *seed_ = nullptr, *clips_ = nullptr;

@@ -112,6 +112,8 @@ void MainWindow::create_docks() {
 }
 
 void MainWindow::set_document(std::unique_ptr<ProjectDocument> doc) {
+  // The old document lives until every view has let go of it.
+  const std::unique_ptr<ProjectDocument> old = std::move(doc_);
   doc_ = std::move(doc);
   ProjectDocument* d = doc_.get();
   undo_dock_->set_stack(d->undo_stack());

@@ -40,7 +40,10 @@ void MainWindow::create_actions() {
   a.undo = a.undo_group.createUndoAction(this, tr("&Undo"));
   a.undo->setShortcut(QKeySequence::Undo);
   a.redo = a.undo_group.createRedoAction(this, tr("&Redo"));
-  a.redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+  QList<QKeySequence> redo_keys = QKeySequence::keyBindings(QKeySequence::Redo);
+  const QKeySequence ctrl_shift_z(Qt::CTRL | Qt::SHIFT | Qt::Key_Z);
+  if (!redo_keys.contains(ctrl_shift_z)) redo_keys.prepend(ctrl_shift_z);
+  a.redo->setShortcuts(redo_keys);
   a.play = make(tr("&Play / Pause"), QKeySequence(Qt::Key_Space), [this] { playback_->toggle(); });
   a.step =
       make(tr("&Step One Clip"), QKeySequence(Qt::Key_Period), [this] { playback_->step_clip(); });

@@ -13,6 +13,8 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include <Eigen/Geometry>
+
 #include "app/studio/clip_browser_dock.h"
 #include "app/studio/help_dialogs.h"
 #include "app/studio/inspector_dock.h"
@@ -87,6 +89,11 @@ class StudioGuiTest : public QObject {
     MainWindow& w = open_demo_window();
     QVERIFY(w.windowTitle().contains(QStringLiteral("Demo (copy)")));
     QVERIFY(w.isWindowModified());  // a copy that was never saved
+    QVERIFY(w.document()->file_path().isEmpty());
+    // Opened by its path, the demo is still a copy: saving never writes over it.
+    QVERIFY(w.open_project(demo_project_path()));
+    QVERIFY(w.document()->file_path().isEmpty());
+    QTRY_VERIFY_WITH_TIMEOUT(w.playback()->path() != nullptr && !w.motion()->busy(), 30000);
     QCOMPARE(w.document()->data().environments.size(), 2);
     QVERIFY(w.motion()->motion());
     QCOMPARE(w.clip_browser()->num_rows(), w.motion()->motion()->num_clips());
@@ -111,6 +118,22 @@ class StudioGuiTest : public QObject {
     // The character's pixels are where the camera sees its root: the picture's middle third.
     const QImage middle = with.copy(with.width() / 3, 0, with.width() / 3, with.height());
     QVERIFY(count_limb_colours(middle).left > n.left / 2);
+    // A click on the character's hips picks one of its joints (in logical pixels).
+    ViewportWidget* v = w.viewport();
+    const Eigen::Vector3f hips = w.playback()->world_positions().front().cast<float>();
+    const Eigen::Vector4f clip =
+        v->camera().projection(static_cast<float>(v->width()) / static_cast<float>(v->height())) *
+        v->camera().view() * hips.homogeneous();
+    const QPoint at(
+        static_cast<int>((clip.x() / clip.w() + 1) * 0.5f * static_cast<float>(v->width())),
+        static_cast<int>((1 - clip.y() / clip.w()) * 0.5f * static_cast<float>(v->height())));
+    QSignalSpy picked(v, &ViewportWidget::picked);
+    QTest::mouseClick(v, Qt::LeftButton, Qt::NoModifier, at);
+    QCOMPARE(picked.count(), 1);
+    QVERIFY2(picked.front().front().toString().startsWith(QStringLiteral("Joint ")),
+             qPrintable(picked.front().front().toString()));
+    QTest::mouseClick(v, Qt::LeftButton, Qt::NoModifier, QPoint(v->width() / 2, v->height() - 5));
+    QVERIFY(picked.back().front().toString().startsWith(QStringLiteral("Ground at")));
     // Without a take the colours are gone: they were the character, not the background.
     w.playback()->set_path(nullptr, {}, QString());
     const ColourCount none = count_limb_colours(w.viewport()->grabFramebuffer());
@@ -175,6 +198,14 @@ class StudioGuiTest : public QObject {
     QCOMPARE(w.document()->data().settings.grid_cell_m, 0.5);
     QCOMPARE(inspector->grid_cell_box()->value(), 0.5);
     undo->redo();
+    QCOMPARE(w.document()->data().settings.grid_cell_m, 1.0);
+    // The standard shortcuts do the same from the window.
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    w.viewport()->setFocus();
+    QTest::keySequence(&w, QKeySequence(Qt::CTRL | Qt::Key_Z));
+    QCOMPARE(w.document()->data().settings.grid_cell_m, 0.5);
+    QTest::keySequence(&w, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
     QCOMPARE(w.document()->data().settings.grid_cell_m, 1.0);
   }
 
