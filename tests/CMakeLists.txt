@@ -140,7 +140,8 @@ find_program(STYLEIRL_XVFB_RUN xvfb-run REQUIRED)
 set(STYLEIRL_XVFB ${STYLEIRL_XVFB_RUN} -a -s "-screen 0 1600x1000x24")
 foreach(case opensDemoProject viewportDrawsTheCharacter playAndStepChangeThePose
         clipBrowserPlaysTheSelectedClip settingsEditsAreUndoable saveAndReopenLoseNothing
-        corruptFileGivesAMessageAndLosesNothing aLockedProjectIsRefused aboutNamesEveryLicence
+        corruptFileGivesAMessageAndLosesNothing aMissingMotionLibraryIsNamed aLockedProjectIsRefused
+        aboutNamesEveryLicence
         layoutResets)
   add_test(NAME "studio: window: ${case}"
            COMMAND ${STYLEIRL_XVFB} $<TARGET_FILE:styleirl_studio_gui_tests> ${case})

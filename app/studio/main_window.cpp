@@ -50,6 +50,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(motion_, &MotionController::busy_changed, busy_, &QWidget::setVisible);
   connect(motion_, &MotionController::library_changed, clips_dock_, &ClipBrowserDock::set_motion);
   connect(motion_, &MotionController::library_changed, this, [this](const LoadedMotionPtr& m) {
+    if (!m) return;
     log_->info(tr("Motion library %1: %2 clips, %3 connections")
                    .arg(m->path)
                    .arg(m->num_clips())

@@ -25,9 +25,24 @@ MotionController::~MotionController() {
   thread_.wait();
 }
 
+namespace {
+QString library_key(const ProjectData& d) {
+  return QStringLiteral("%1|%2|%3|%4")
+      .arg(d.motion_library)
+      .arg(d.segment_clips)
+      .arg(d.mirror_clips)
+      .arg(d.graph_threshold_m, 0, 'g', 17);
+}
+}  // namespace
+
 void MotionController::load_library(const ProjectData& data) {
   const bool was_busy = busy();
   wander_settings_ = data.settings;
+  if (motion_ && !pending_load_ && library_key(data) == loaded_key_) {
+    play_wander(data.settings);
+    return;
+  }
+  requested_key_ = library_key(data);
   pending_load_ = ++load_generation_;
   ++bake_generation_;  // a path of the old library is no longer wanted
   pending_bake_ = 0;
@@ -69,11 +84,17 @@ void MotionController::on_loaded(int generation, const LoadedMotionPtr& motion,
   if (generation != load_generation_) return;  // superseded
   pending_load_ = 0;
   if (!motion) {
+    // Nothing of the old library stays on show as if it were this project's.
+    motion_.reset();
+    loaded_key_.clear();
     emit warning(error);
+    emit library_changed(nullptr);
+    emit path_ready(nullptr, {}, QString());
     emit busy_changed(busy());
     return;
   }
   motion_ = motion;
+  loaded_key_ = requested_key_;
   for (const QString& w : motion->warnings) emit warning(w);
   emit library_changed(motion_);
   play_wander(wander_settings_);

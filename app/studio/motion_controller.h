@@ -25,7 +25,8 @@ class MotionController : public QObject {
   const LoadedMotionPtr& motion() const { return motion_; }
   bool busy() const { return pending_load_ != 0 || pending_bake_ != 0; }
 
-  // Loads data's motion library; when it is in, bakes the settings' wander path.
+  // Loads data's motion library (unless it is the one loaded, with the same options); when it
+  // is in, bakes the settings' wander path.
   void load_library(const ProjectData& data);
   // Bakes the wander path of the loaded library (see wander_path.h).
   void play_wander(const ProjectSettings& settings);
@@ -33,8 +34,9 @@ class MotionController : public QObject {
   void play_clip(int clip);
 
  signals:
+  // motion is null when the project's library could not be loaded (warning says why).
   void library_changed(const styleirl::studio::LoadedMotionPtr& motion);
-  // A path is baked; label says what it is ("walk 1/2", "wander").
+  // A path is baked; label says what it is ("walk 1/2", "wander"). Null with no library.
   void path_ready(const styleirl::studio::ClipPathPtr& path, const QVector<int>& clips,
                   const QString& label);
   void busy_changed(bool busy);
@@ -55,6 +57,7 @@ class MotionController : public QObject {
   MotionWorker* worker_ = nullptr;  // lives on thread_, deleted when it finishes
   LoadedMotionPtr motion_;
   ProjectSettings wander_settings_;
+  QString loaded_key_, requested_key_;  // path and options of motion_ / of the newest load
   int load_generation_ = 0, bake_generation_ = 0;
   int pending_load_ = 0, pending_bake_ = 0;
   QVector<int> bake_clips_;

@@ -34,7 +34,7 @@ void Playback::set_path(const ClipPathPtr& path, const QVector<int>& clips, cons
 }
 
 void Playback::play() {
-  if (clock_.playing()) return;
+  if (clock_.playing() || !path_) return;
   clock_.play();
   wall_.start();
   timer_.start();

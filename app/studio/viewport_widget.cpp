@@ -72,6 +72,9 @@ void ViewportWidget::update_follow() {
   if (!follow_ || !playback_->path()) return;
   const std::vector<Eigen::Vector3d> p = playback_->world_positions();
   const Eigen::Vector3f root = p.front().cast<float>();
+  // A jump (the take looping back, a seek far away) is followed at once, not glided across.
+  const Eigen::Vector2f gap(root.x() - camera_.target.x(), root.z() - camera_.target.z());
+  if (gap.norm() > 4.0f) snap_ = true;
   const float fraction = snap_ ? 1.0f : static_cast<float>(1.0 - std::exp(-3.0 * dt));
   camera_.follow(root, fraction);
   snap_ = false;

@@ -9,6 +9,8 @@
 #include <QFile>
 #include <QJsonArray>
 #include <QSignalSpy>
+#include <QSlider>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -21,6 +23,7 @@
 #include "app/studio/main_window.h"
 #include "app/studio/motion_controller.h"
 #include "app/studio/playback.h"
+#include "app/studio/playback_bar.h"
 #include "app/studio/project_file.h"
 #include "app/studio/studio_app.h"
 #include "app/studio/studio_log.h"
@@ -161,6 +164,19 @@ class StudioGuiTest : public QObject {
     p.tick();
     QVERIFY(p.clock().time() > t0 + 0.2);
     QVERIFY(pose_distance(stepped, p.world_positions()) > 0.05);
+    // The scrub slider seeks; the speed scales the clock.
+    p.pause();
+    QSlider* scrub = w.findChild<PlaybackBar*>()->scrubber();
+    scrub->setValue(scrub->maximum() / 2);
+    QVERIFY(std::abs(p.clock().time() - p.clock().duration() / 2) < 0.02);
+    w.findChild<InspectorDock*>()->speed_box()->setValue(0.25);
+    QCOMPARE(p.clock().speed(), 0.25);
+    const double t_slow = p.clock().time();
+    p.play();
+    QTest::qWait(400);
+    p.tick();
+    QVERIFY(p.clock().time() - t_slow < 0.2);  // 0.4 s of wall time at a quarter speed
+    QVERIFY(p.clock().time() > t_slow);
     // Paused, it stays.
     p.pause();
     const double t1 = p.clock().time();
@@ -239,6 +255,7 @@ class StudioGuiTest : public QObject {
     QVERIFY(window_->save_project_as(second));
     QVERIFY(!window_->document()->is_modified());
     QCOMPARE(window_->document()->file_path(), second);
+    QCOMPARE(recent_projects().front(), second);
     d.settings.playback_speed = 2.0;
     window_.reset();  // closes the project and frees its lock
     window_ = std::make_unique<MainWindow>();
@@ -284,6 +301,31 @@ class StudioGuiTest : public QObject {
     QCOMPARE(window_->document()->file_path(), good);
     QVERIFY(f.open(QIODevice::ReadOnly));
     QCOMPARE(f.readAll(), good_bytes);
+  }
+
+  void aMissingMotionLibraryIsNamed() {
+    ProjectData d = new_project(dir_.filePath(QStringLiteral("no-such-motions")));
+    QString error;
+    const QString path = dir_.filePath(QStringLiteral("nomotion.styleirl"));
+    QVERIFY(write_project(d, path, &error));
+    window_ = std::make_unique<MainWindow>();
+    window_->set_interactive(false);
+    window_->show();
+    QVERIFY(window_->open_project(path));  // the project opens; its motion does not
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->motion()->busy(), 30000);
+    QCOMPARE(window_->log()->num_warnings(), 1);
+    QVERIFY(!window_->playback()->path());
+    QVERIFY(window_->statusBar()->currentMessage().contains(QStringLiteral("no-such-motions")));
+    const ColourCount n = count_limb_colours(window_->viewport()->grabFramebuffer());
+    QCOMPARE(n.left + n.right, 0);  // the ground, and no character
+    // After a project whose library loads, one whose library is missing shows none of it.
+    QVERIFY(window_->open_demo());
+    QTRY_VERIFY_WITH_TIMEOUT(window_->playback()->path() != nullptr, 30000);
+    QVERIFY(window_->open_project(path));
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->motion()->busy(), 30000);
+    QVERIFY(!window_->playback()->path());
+    QVERIFY(!window_->motion()->motion());
+    QCOMPARE(window_->clip_browser()->num_rows(), 0);
   }
 
   void aLockedProjectIsRefused() {
