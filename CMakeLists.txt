@@ -41,3 +41,14 @@ if(STYLEIRL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# cmake --install: the programs, the bundled assets (found by an installed styleirl at
+# PREFIX/share/styleirl/assets), and the docs.
+include(GNUInstallDirs)
+install(TARGETS styleirl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(STYLEIRL_STUDIO)
+  install(TARGETS styleirl-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/styleirl/assets)
+install(FILES LICENSE README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})

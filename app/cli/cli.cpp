@@ -113,6 +113,7 @@ void print_help(std::ostream& out) {
          "                         indices; unlisted features follow in index order)\n"
          "  --tie-tolerance T      relative tolerance under which Q-values tie (default 1e-9)\n";
   out << "\n  styleirl COMMAND --help   shows a command's usage\n"
+         "  styleirl --version        prints the version\n"
          "exit status: 0 success, 1 the command failed (one line on stderr says why), 2 bad "
          "usage\n";
 }
@@ -120,6 +121,10 @@ void print_help(std::ostream& out) {
 }  // namespace
 
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  if (args.size() == 1 && args[0] == "--version") {
+    out << "styleirl " << STYLEIRL_VERSION << "\n";
+    return 0;
+  }
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     print_help(args.empty() ? err : out);
     return args.empty() ? 2 : 0;

@@ -1,6 +1,8 @@
 #include "app/cli/grid_world_example.h"
 
 #include <cstdlib>
+#include <filesystem>
+#include <system_error>
 
 #include "core/solve/optimal_policy.h"
 #include "core/solve/rollout.h"
@@ -9,6 +11,14 @@ namespace styleirl::cli {
 
 std::string default_assets_dir() {
   if (const char* env = std::getenv("STYLEIRL_ASSETS"); env && *env) return env;
+  // An installed binary (cmake --install) finds its assets beside it: PREFIX/share/styleirl.
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed =
+        exe.parent_path().parent_path() / "share" / "styleirl" / "assets";
+    if (std::filesystem::is_directory(installed, ec)) return installed.string();
+  }
   return STYLEIRL_ASSETS_DIR;
 }
 
