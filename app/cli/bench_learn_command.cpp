@@ -56,10 +56,11 @@ std::string mb(size_t bytes) { return json_number(static_cast<double>(bytes) / 1
 }  // namespace
 
 Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out) {
-  Result<Options> o = Options::parse(args,
-                                     {"states", "actions", "features", "seed", "gamma", "max-iter",
-                                      "patience", "length", "learners", "expert", "quantize"},
-                                     {"refine"});
+  Result<Options> o =
+      Options::parse(args,
+                     {"states", "actions", "features", "seed", "gamma", "max-iter", "patience",
+                      "length", "learners", "expert", "quantize", "max-facets", "time-budget"},
+                     {"refine"});
   if (!o) return Error{o.error()};
   RandomMdpSpec defaults;
   defaults.states = 100000;
@@ -127,6 +128,14 @@ Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out) 
   LearnerOptions options;
   options.stop.max_iterations = static_cast<int>(*max_iter);
   options.stop.patience = static_cast<int>(*patience);
+  Result<int64_t> max_facets =
+      o->integer("max-facets", options.max_hull_facets, 0, int64_t{1} << 40);
+  if (!max_facets) return Error{max_facets.error()};
+  options.max_hull_facets = *max_facets;
+  Result<double> budget = o->real("time-budget", 0.0);
+  if (!budget) return Error{budget.error()};
+  options.stop.time_budget_seconds = *budget;
+  if (Status s = options.stop.validate(); !s) return Error{"options: " + s.error()};
 
   auto common = [&](std::ostream& s) {
     s << "\"states\": " << mdp->num_states() << ", \"actions\": " << spec.actions

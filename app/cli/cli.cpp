@@ -46,9 +46,9 @@ const std::vector<Command>& commands() {
       // Learners.
       {{"learn"},
        "learn --mdp FILE --demos FILE [--mdp FILE --demos FILE ...] "
-       "[--algo convex|projection|maxmargin] [--max-iter N] [--patience N] [--time-budget S] "
+       "[--algo convex|projection|maxmargin|auto] [--max-iter N] [--patience N] [--time-budget S] "
        "[--target D] [--horizon infinite|example] [--initial W1,...] [--priority F1,...] "
-       "[--tie-tolerance T] [--out FILE]",
+       "[--tie-tolerance T] [--max-facets N] [--out FILE]",
        "learn reward weights from examples: {\"algo\", \"weights\", \"mu\", \"distance\", "
        "\"history\", ...}",
        run_learn},
@@ -59,7 +59,8 @@ const std::vector<Command>& commands() {
        run_compare},
       {{"bench", "learn"},
        "bench learn --states N --actions A --features K [--seed S] [--gamma G] [--max-iter N] "
-       "[--patience N] [--learners L1,...] [--expert walk|styled] [--quantize Q] [--refine]",
+       "[--patience N] [--learners L1,...] [--expert walk|styled] [--quantize Q] [--max-facets N] "
+       "[--time-budget S] [--refine]",
        "each learner on a random MDP with a random-walk (or styled) expert (one JSON line per "
        "learner)",
        run_bench_learn},

@@ -42,6 +42,10 @@ Result<LearnInputs> read_learn_inputs(const Options& o) {
   Result<int64_t> patience = o.integer("patience", 600, 0, 1000000);
   if (!patience) return Error{patience.error()};
   options.stop.patience = static_cast<int>(*patience);
+  Result<int64_t> max_facets =
+      o.integer("max-facets", options.max_hull_facets, 0, int64_t{1} << 40);
+  if (!max_facets) return Error{max_facets.error()};
+  options.max_hull_facets = *max_facets;
   Result<double> budget = o.real("time-budget", 0.0);
   if (!budget) return Error{budget.error()};
   options.stop.time_budget_seconds = *budget;
@@ -81,10 +85,12 @@ std::string array(const std::vector<double>& v) { return json_array<double>(v); 
 
 }  // namespace
 
-void write_learner_json(std::ostream& out, const Learner& learner) {
+void write_learner_json(std::ostream& out, const Learner& learner, const std::string& note) {
   const LearnerResult r = learner.result();
   const LearningProblem& p = learner.problem();
-  out << "{\"algo\": " << json_string(std::string(learner.name())) << ", \"feature_names\": [";
+  out << "{\"algo\": " << json_string(std::string(learner.name()));
+  if (!note.empty()) out << ", \"note\": " << json_string(note);
+  out << ", \"feature_names\": [";
   for (size_t k = 0; k < p.feature_names().size(); ++k) {
     out << (k ? ", " : "") << json_string(p.feature_names()[k]);
   }

@@ -14,8 +14,8 @@ namespace styleirl::cli {
 
 // The options these read, for Options::parse.
 inline const std::set<std::string> kLearnValued = {
-    "mdp",         "demos",  "horizon", "max-iter", "patience",
-    "time-budget", "target", "initial", "priority", "tie-tolerance"};
+    "mdp",    "demos",   "horizon",  "max-iter",      "patience",  "time-budget",
+    "target", "initial", "priority", "tie-tolerance", "max-facets"};
 
 struct LearnInputs {
   std::unique_ptr<ProblemFiles> files;  // owns the MDPs the problem points into
@@ -28,6 +28,7 @@ Result<LearnInputs> read_learn_inputs(const Options& o);
 // The learner's JSON: algo, feature_names, weights, mu_expert, mu, distance, iterations,
 // best_iteration, stop, seconds (and solve/geometry), the mixture (AL methods), the hull
 // (Convex AL) and history (per iteration: weights, mu, distance, best_distance, ...).
-void write_learner_json(std::ostream& out, const Learner& learner);
+// `note` (when not empty) goes in as "note": the algorithm choice of --algo auto, or advice.
+void write_learner_json(std::ostream& out, const Learner& learner, const std::string& note = {});
 
 }  // namespace styleirl::cli

@@ -221,6 +221,13 @@ Result<Learner::Outcome> ConvexLearner::iterate(LearnerReport& report) {
           certifying_claim_ = choice->outside ? 3 : 4;
           return Outcome::kCertified;  // line 13: Claims 3 and 4
         }
+        // Section 4: a Qhull step cannot be interrupted, so one that would overrun the facet
+        // limit or (predicted by the last, doubled) the time budget is not started.
+        const int64_t max_facets = options().max_hull_facets;
+        if ((max_facets > 0 && table_.size() > max_facets) ||
+            2.0 * last_insert_seconds_ > time_left()) {
+          return Outcome::kHullLimit;
+        }
         report.phase = choice->outside ? "outside" : "inside";
         report.facets = table_.size();
         report.open_facets = table_.open();
@@ -238,8 +245,10 @@ Result<Learner::Outcome> ConvexLearner::iterate(LearnerReport& report) {
         if (in_span && dot({n.data(), static_cast<size_t>(n.size())}, mu) <= offset + tol) {
           table_.mark_saturated(choice->id);
         } else {
+          const auto ti = Clock::now();
           Result<Insert> added = add_point(*j);
           if (!added) return Error{added.error()};
+          last_insert_seconds_ = seconds_since(ti);
           if (*added == Insert::kGrew && frame_.dim() < k) {
             phase_ = Phase::kProbe;  // the span was wrong after all: probe again
             reset_probes();

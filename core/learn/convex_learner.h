@@ -121,6 +121,7 @@ class ConvexLearner : public Learner {
   std::vector<std::pair<double, size_t>> solved_;  // (w[0], policy), sorted: known_saturated
   int64_t forced_saturations_ = 0;  // facets closed by the rounding guard in iterate()
   int certifying_claim_ = 0;
+  double last_insert_seconds_ = 0.0;  // the last hull insertion's Qhull and table time
   bool proves_answer() const override;
   // Claims 3-4 for the chosen facet, with the best distance in the frame (see facet_table.h).
   bool certified_by(const FacetTable::Choice& choice) const;

@@ -48,6 +48,7 @@ Status LearnerOptions::validate(int num_features) const {
   if (!finite_nonnegative(saturation_tolerance)) {
     return Error{"saturation_tolerance must be a finite number >= 0"};
   }
+  if (max_hull_facets < 0) return Error{"max_hull_facets must be 0 (no limit) or positive"};
   if (!finite_nonnegative(span_tolerance)) {
     return Error{"span_tolerance must be a finite number >= 0"};
   }
@@ -70,6 +71,8 @@ std::string_view to_string(StopReason reason) {
       return "time_budget";
     case StopReason::kTargetReached:
       return "target_distance";
+    case StopReason::kHullLimit:
+      return "hull_limit";
     case StopReason::kCancelled:
       return "cancelled";
     case StopReason::kFailed:
@@ -157,6 +160,7 @@ bool Learner::step() {
   }
   if (*outcome == Outcome::kFinished) stop_ = StopReason::kConverged;
   if (*outcome == Outcome::kCertified) stop_ = StopReason::kCertified;
+  if (*outcome == Outcome::kHullLimit) stop_ = StopReason::kHullLimit;
   return solved_this_step_;
 }
 

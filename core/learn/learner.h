@@ -61,6 +61,10 @@ struct LearnerOptions {
   // Convex AL stops as soon as Claims 3-4 prove the answer (kCertified); false: only when no
   // open facet is left (kConverged), which finds every vertex of Co(U) (tests, measurements).
   bool certified_stop = true;
+  // Convex AL stops (kHullLimit) before a hull insertion once the hull has more facets than
+  // this (about 1 KB each in Qhull and the facet table at K = 10), or when the insertion,
+  // predicted from the last one, would overrun the time budget. 0: no facet limit.
+  int64_t max_hull_facets = 1000000;
   OracleParams oracle;
 
   Status validate(int num_features) const;
@@ -74,6 +78,7 @@ enum class StopReason {
   kPatience,
   kTimeBudget,
   kTargetReached,
+  kHullLimit,
   kCancelled,
   kFailed,
 };
@@ -158,7 +163,7 @@ class Learner {
  protected:
   Learner(LearningProblem problem, const LearnerOptions& options);
 
-  enum class Outcome { kContinue, kFinished, kCertified };
+  enum class Outcome { kContinue, kFinished, kCertified, kHullLimit };
   // One iteration: solve (through solve_policy) and update. Return kFinished when the
   // algorithm has ended; an iteration that ends without solving adds no report.
   virtual Result<Outcome> iterate(LearnerReport& report) = 0;
@@ -168,6 +173,12 @@ class Learner {
   virtual void fill_mixture(LearnerResult&) const {}
   // Whether the stop (kConverged or kCertified) proves the answer (LearnerResult::certified).
   virtual bool proves_answer() const { return false; }
+  // Seconds left of the time budget in this segment (infinity without a budget).
+  double time_left() const {
+    return options_.stop.time_budget_seconds > 0.0
+               ? options_.stop.time_budget_seconds - segment_seconds_
+               : std::numeric_limits<double>::infinity();
+  }
   // The best distance found so far (infinity before the first policy).
   double best_distance() const {
     return policies_.empty() ? std::numeric_limits<double>::infinity() : policies_[best_].distance;

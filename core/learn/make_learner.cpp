@@ -26,6 +26,18 @@ Result<Algorithm> parse_algorithm(std::string_view name) {
                "' (choose convex, projection or maxmargin)"};
 }
 
+AlgorithmChoice recommended_algorithm(int num_features) {
+  const std::string k = std::to_string(num_features);
+  if (num_features <= kConvexMaxFeatures) {
+    return {Algorithm::kConvex, k + " features: Convex AL's hull stays practical (at most " +
+                                    std::to_string(kConvexMaxFeatures) + ")"};
+  }
+  return {Algorithm::kProjection,
+          k + " features: Convex AL's hull would grow too large (more than " +
+              std::to_string(kConvexMaxFeatures) +
+              "); projection AL scales with K, as the paper advises for large feature sets"};
+}
+
 Result<std::unique_ptr<Learner>> make_learner(Algorithm algorithm, LearningProblem problem,
                                               const LearnerOptions& options) {
   if (Status s = options.validate(problem.num_features()); !s) return Error{s.error()};

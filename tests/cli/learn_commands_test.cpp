@@ -111,6 +111,17 @@ TEST_CASE("learn reports bad input in one line", "[cli][learn]") {
   CHECK(error({"learn", "--mdp", kMdp, "--demos", kMdp}).find(kMdp) != std::string::npos);
 }
 
+TEST_CASE("learn --algo auto picks by the feature count and says so", "[cli][learn]") {
+  Run r = run({"learn", "--mdp", kMdp, "--demos", kDemos, "--algo", "auto", "--max-iter", "5"});
+  REQUIRE(r.code == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["algo"] == "convex");
+  CHECK(j["note"].get<std::string>().find("auto picked convex: 3 features") == 0);
+  Run bad = run({"learn", "--mdp", kMdp, "--demos", kDemos, "--algo", "best"});
+  CHECK(bad.code == 1);
+  CHECK(bad.err.find("or auto") != std::string::npos);
+}
+
 TEST_CASE("compare prints the table and the best-distance curves", "[cli][compare]") {
   const fs::path out = fs::temp_directory_path() / "styleirl_compare_cli_test.json";
   Run r =

@@ -539,3 +539,34 @@ TEST_CASE("certified is false where the proof does not hold", "[learn][convex]")
     CHECK(l->result().certified);
   }
 }
+
+TEST_CASE("Convex AL stops before a hull step past the facet limit, with its best answer",
+          "[learn][convex]") {
+  const Mdp mdp = random_mdp(400, 4, 5, 91, 0.9);
+  const std::vector<Example> ex = {{&mdp, random_walk(mdp, 0, 200, 91), "walk"}};
+  LearnerOptions o;
+  o.stop.max_iterations = 5000;
+  o.max_hull_facets = 60;
+  std::unique_ptr<Learner> l = learner_of(Algorithm::kConvex, problem_of(ex), o);
+  run(*l);
+  REQUIRE(l->stop_reason() == StopReason::kHullLimit);
+  CHECK(to_string(l->stop_reason()) == "hull_limit");
+  CHECK_FALSE(l->result().certified);
+  const ConvexLearner& c = as_convex(*l);
+  // The step that crossed the limit was the last one started.
+  CHECK(c.hull()->num_facets() > 60);
+  int64_t before_last = 0;
+  for (size_t i = 0; i + 1 < l->history().size(); ++i) before_last = l->history()[i].facets;
+  CHECK(before_last <= 60);
+  double best = std::numeric_limits<double>::infinity();
+  for (const DiscoveredPolicy& p : l->policies()) best = std::min(best, p.distance);
+  CHECK(l->result().distance == best);
+}
+
+TEST_CASE("--algo auto's rule: Convex AL up to kConvexMaxFeatures, projection beyond", "[learn]") {
+  CHECK(recommended_algorithm(3).algorithm == Algorithm::kConvex);
+  CHECK(recommended_algorithm(kConvexMaxFeatures).algorithm == Algorithm::kConvex);
+  const AlgorithmChoice big = recommended_algorithm(64);
+  CHECK(big.algorithm == Algorithm::kProjection);
+  CHECK(big.why.find("64 features") != std::string::npos);
+}
