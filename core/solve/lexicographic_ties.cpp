@@ -78,10 +78,12 @@ double feature_q(const Mdp& mdp, int f, const TieWorkspace& ws, size_t i, uint32
 
 // Policy iteration on the MDP restricted to the candidates, with Phi_f as reward: switches a
 // tied state only for a gain above tol_f, so it ends; ws.values then hold the restricted
-// optimum. Returns the number of evaluations.
-int solve_restricted(const Mdp& mdp, int f, double tol_f, TieWorkspace& ws) {
+// optimum. Returns the number of evaluations, or -1 when cancelled.
+int solve_restricted(const Mdp& mdp, int f, double tol_f, TieWorkspace& ws,
+                     const std::atomic<bool>* cancel) {
   int evaluations = 0;
   for (int round = 0; round < 1000; ++round) {
+    if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return -1;
     evaluate_gathered(mdp.gamma(), ws.values, ws.evaluation);
     ++evaluations;
     bool switched = false;
@@ -141,7 +143,8 @@ void prune(const Mdp& mdp, int f, double tol_f, TieWorkspace& ws) {
 TieStats lexicographic_picks(const Mdp& mdp, const double* r, std::span<const double> values,
                              double tol, double tie_tolerance, std::span<const StateId> tied,
                              const Policy& policy, const std::vector<int>& order, bool may_reuse,
-                             TieWorkspace& ws, std::vector<TiePick>& picks) {
+                             TieWorkspace& ws, std::vector<TiePick>& picks,
+                             const std::atomic<bool>* cancel) {
   TieStats stats;
   picks.clear();
   optimal_candidates(mdp, r, values, tol, tied, ws);
@@ -167,7 +170,14 @@ TieStats lexicographic_picks(const Mdp& mdp, const double* r, std::span<const do
     ++stats.features_used;
     if (max_abs == 0.0) continue;  // Phi_f is 0 on every edge that matters: all tie
     const double tol_f = tie_tolerance * max_abs / (1.0 - mdp.gamma());
-    stats.evaluations += solve_restricted(mdp, f, tol_f, ws);
+    const int evaluations = solve_restricted(mdp, f, tol_f, ws, cancel);
+    if (evaluations < 0) {  // cancelled: forget the unfinished answer
+      ws.last_states.clear();
+      ws.last_cand.clear();
+      stats.cancelled = true;
+      return stats;
+    }
+    stats.evaluations += evaluations;
     prune(mdp, f, tol_f, ws);
     if (ws.states.empty()) break;
   }

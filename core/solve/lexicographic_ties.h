@@ -12,6 +12,7 @@
 // two candidates; what remains tied after the last feature has equal mu in every feature, and
 // takes its lowest action index.
 
+#include <atomic>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -45,9 +46,10 @@ struct TieWorkspace {
 };
 
 struct TieStats {
-  int features_used = 0;  // restricted solves (one per feature until no state is tied)
-  int evaluations = 0;    // exact evaluations in them
-  int64_t tied = 0;       // states with two or more optimal actions
+  int features_used = 0;   // restricted solves (one per feature until no state is tied)
+  int evaluations = 0;     // exact evaluations in them
+  int64_t tied = 0;        // states with two or more optimal actions
+  bool cancelled = false;  // the cancel flag was set: no picks, the answer is unknown
 };
 
 // Picks for the states listed in `tied` (each state's margin under w within tol; others cannot
@@ -55,9 +57,11 @@ struct TieStats {
 // `order` is the full priority order of the features. Writes the picks that differ from policy.
 // may_reuse: the policy differs from the one the last call answered only by that call's picks,
 // so an identical set of candidates has the same answer (no picks) and is not solved again.
+// cancel (may be null) is checked before every evaluation.
 TieStats lexicographic_picks(const Mdp& mdp, const double* r, std::span<const double> values,
                              double tol, double tie_tolerance, std::span<const StateId> tied,
                              const Policy& policy, const std::vector<int>& order, bool may_reuse,
-                             TieWorkspace& ws, std::vector<TiePick>& picks);
+                             TieWorkspace& ws, std::vector<TiePick>& picks,
+                             const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace styleirl

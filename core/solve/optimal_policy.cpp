@@ -640,14 +640,15 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
       // and can turn a near-tie elsewhere into a switch, or change the candidates: they are
       // applied like switches, and iteration goes on until the rule agrees with the policy.
       const auto tt = Clock::now();
-      const TieStats tie_stats =
-          lexicographic_picks(mdp, r, solution.values, tol, params.tie_tolerance, ws.tied,
-                              solution.policy, priority, only_picks_since, ws.tie, ws.picks);
+      const TieStats tie_stats = lexicographic_picks(
+          mdp, r, solution.values, tol, params.tie_tolerance, ws.tied, solution.policy, priority,
+          only_picks_since, ws.tie, ws.picks, params.cancel);
       solution.tied_states = tie_stats.tied;
       solution.tie_solves += tie_stats.features_used;
       solution.tie_evaluations += tie_stats.evaluations;
       solution.tie_seconds += since(tt);
       solution.improvement_seconds += since(tt);
+      if (tie_stats.cancelled) return abandon();
       if (ws.picks.empty()) break;
       ++solution.tie_rounds;
       for (const TiePick& tie : ws.picks) {

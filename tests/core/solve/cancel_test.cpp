@@ -6,6 +6,7 @@
 #include <chrono>
 #include <thread>
 
+#include "core/mdp/random_mdp.h"
 #include "core/solve/optimal_policy.h"
 #include "core/solve/rewards.h"
 #include "tests/core/solve/solver_test_util.h"
@@ -65,4 +66,43 @@ TEST_CASE("a cancelled solve fails as cancelled and leaves the workspace usable"
     }
     CHECK(cancelled >= 3);  // the solve takes far longer than 20 ms
   }
+}
+
+TEST_CASE("a cancel during the tie rule's restricted solves leaves the workspace usable",
+          "[solve]") {
+  // Features in {0, 0.5} and a zero weight: most states tie, and the tie rule's restricted
+  // solves are a large part of the solve.
+  RandomMdpSpec spec;
+  spec.states = 150000;
+  spec.actions = 4;
+  spec.features = 3;
+  spec.seed = 41;
+  spec.quantize = 2;
+  Result<Mdp> mdp = make_random_mdp(spec);
+  REQUIRE(mdp.ok());
+  const std::vector<double> w{1.0, 0.0, 0.0};
+  Result<Solution> reference = solve(*mdp, w);
+  REQUIRE(reference.ok());
+  REQUIRE(reference->tie_solves > 0);
+  std::atomic<bool> cancel{false};
+  SolveParams params;
+  params.cancel = &cancel;
+  SolveWorkspace ws;
+  Solution sol;
+  int cancelled = 0;
+  for (int delay_ms : {1, 5, 20, 50, 100}) {
+    cancel = false;
+    Status s;
+    std::thread t([&] { s = solve_into(*mdp, w, params, ws, sol, false); });
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    cancel = true;
+    t.join();
+    cancelled += is_cancelled(s);
+    CHECK((s.ok() || is_cancelled(s)));
+    cancel = false;
+    REQUIRE(solve_into(*mdp, w, params, ws, sol, /*warm=*/true).ok());
+    INFO("delay " << delay_ms << " ms");
+    CHECK(sol.policy == reference->policy);
+  }
+  CHECK(cancelled >= 2);
 }
