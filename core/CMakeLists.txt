@@ -54,10 +54,11 @@ styleirl_core_module(styleirl_motion_base
   DEPS styleirl_util Eigen3::Eigen)
 
 styleirl_core_module(styleirl_motion_io
-  SOURCES motion/io/bvh_check.cpp motion/io/motion_import.cpp motion/io/normalize.cpp
+  SOURCES motion/io/bvh_check.cpp motion/io/format_check.cpp motion/io/gltf_check.cpp
+          motion/io/fbx_check.cpp motion/io/motion_import.cpp motion/io/normalize.cpp
           motion/io/bvh_writer.cpp
   DEPS styleirl_motion_base
-  PRIVATE_DEPS assimp::assimp)
+  PRIVATE_DEPS assimp::assimp nlohmann_json::nlohmann_json)
 
 styleirl_core_module(styleirl_motion_graph
   SOURCES motion/graph/segmentation.cpp motion/graph/take_analysis.cpp

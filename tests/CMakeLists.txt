@@ -74,6 +74,7 @@ endif()
 add_executable(styleirl_motion_tests
   core/motion/io/bvh_check_test.cpp
   core/motion/io/motion_import_test.cpp
+  core/motion/io/hostile_input_test.cpp
   core/motion/io/normalize_test.cpp
   core/motion/io/real_data_test.cpp
   core/motion/base/root_motion_test.cpp

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <set>
 
+#include "core/motion/io/motion_import.h"
+
 namespace styleirl {
 
 namespace {
@@ -244,6 +246,13 @@ Result<BvhSummary> check_bvh_text(std::string_view text, const std::string& name
     if (frames > 10'000'000)
       return r.error("declares an implausible " + std::string(t) + " frames");
     s.declared_frames = static_cast<int>(frames);
+    const int64_t joints = static_cast<int64_t>(s.joint_names.size()) + s.num_end_sites;
+    if (frames * joints > kMaxJointFrames) {
+      return r.error("declares " + std::string(t) + " frames of " + std::to_string(joints) +
+                     " joints (end sites included), more than the " +
+                     std::to_string(kMaxJointFrames) +
+                     " joint-frames (joints x frames) an import may hold");
+    }
   }
   if (Status st = r.expect("Frame", "after the frame count"); !st) return Error{st.error()};
   if (Status st = r.expect("Time:", "after 'Frame'"); !st) return Error{st.error()};

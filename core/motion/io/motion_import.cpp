@@ -12,6 +12,7 @@
 #include <assimp/Importer.hpp>
 
 #include "core/motion/io/bvh_check.h"
+#include "core/motion/io/format_check.h"
 
 namespace styleirl {
 
@@ -105,6 +106,19 @@ bool keys_on_frames(const Key* keys, unsigned n, int frames, double t0, double s
     if (std::abs(keys[i].mTime - (t0 + i * step)) > 1e-3 * step) return false;
   }
   return true;
+}
+
+std::string format_fps(double fps) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", fps);
+  return buf;
+}
+
+std::string format_count(double x) {
+  if (!std::isfinite(x)) return "infinitely many";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f", x);
+  return buf;
 }
 
 // Snaps a frame rate read from key spacing to a whole number when it is within 0.01% of one
@@ -281,14 +295,16 @@ class SceneReader {
     const double step_ticks = gaps[gaps.size() / 2];
     motion.fps = snap_fps(tps / step_ticks);
     const double frames_real = (t1 - t0) / step_ticks + 1;
-    if (!std::isfinite(frames_real) || frames_real > 1e7) {
-      return Error{source_ + ": the animation is implausibly long (" + std::to_string(frames_real) +
-                   " frames)"};
+    const int J = motion.num_joints();
+    if (!std::isfinite(frames_real) || frames_real * J > static_cast<double>(kMaxJointFrames)) {
+      return Error{source_ + ": sampled at its key spacing (" + format_fps(motion.fps) +
+                   " fps) the animation has " + format_count(frames_real) + " frames of " +
+                   std::to_string(J) + " joints, more than the " + std::to_string(kMaxJointFrames) +
+                   " joint-frames (joints x frames) an import may hold"};
     }
     const int frames = static_cast<int>(std::floor(frames_real + 0.5));
     if (frames < 2) return Error{source_ + ": the animation has fewer than 2 frames"};
     motion.num_frames = frames;
-    const int J = motion.num_joints();
     motion.rotations.resize(static_cast<size_t>(frames) * J);
     motion.root_translations.resize(frames);
 
@@ -312,13 +328,13 @@ class SceneReader {
     }
     const aiNodeAnim* root = joint_channels[0];
     const bool root_moves = root && root->mNumPositionKeys > 0;
+    const bool direct = root_moves && keys_on_frames(root->mPositionKeys, root->mNumPositionKeys,
+                                                     frames, t0, step_ticks);
     for (int f = 0; f < frames; ++f) {
       if (!root_moves) {
         motion.root_translations[f] = motion.skeleton.offsets[0];
         continue;
       }
-      const bool direct =
-          keys_on_frames(root->mPositionKeys, root->mNumPositionKeys, frames, t0, step_ticks);
       const Eigen::Vector3d t =
           direct ? to_eigen(root->mPositionKeys[f].mValue)
                  : sample(root->mPositionKeys, root->mNumPositionKeys, t0 + f * step_ticks);
@@ -380,6 +396,53 @@ bool is_motion_file(const std::filesystem::path& path) {
   return ext == ".bvh" || ext == ".fbx" || ext == ".gltf" || ext == ".glb";
 }
 
+namespace {
+
+// The file's bytes, with its format found and checked (format_check.h). A file that is not
+// BVH by content but is named .bvh gets check_bvh_text's precise message.
+struct CheckedFile {
+  std::string bytes;
+  MotionFormat format = MotionFormat::kBvh;
+  BvhSummary bvh;  // for BVH text
+};
+
+Result<CheckedFile> read_and_check(const std::string& path) {
+  std::error_code ec;
+  const uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxMotionFileBytes) {
+    return Error{path + ": the file is larger than " + std::to_string(kMaxMotionFileBytes >> 30) +
+                 " GiB"};
+  }
+  Result<std::string> bytes = read_whole_file(path);
+  if (!bytes) return Error{bytes.error()};
+  CheckedFile file;
+  file.bytes = std::move(bytes).value();
+  Result<MotionFormat> format = sniff_motion_format(file.bytes, path);
+  if (!format && lower_extension(path) != ".bvh") return Error{format.error()};
+  file.format = format ? *format : MotionFormat::kBvh;
+  if (file.format == MotionFormat::kBvh) {
+    Result<BvhSummary> checked = check_bvh_text(file.bytes, path);
+    if (!checked) return Error{checked.error()};
+    file.bvh = std::move(checked).value();
+    return file;
+  }
+  const std::string ext = lower_extension(path);
+  const std::string expected = std::string(".") + motion_format_hint(file.format);
+  if ((file.format == MotionFormat::kGltf || file.format == MotionFormat::kGlb) &&
+      ext != expected) {
+    // Assimp resolves a glTF's buffer files from its name, so the name must say what it is.
+    return Error{path + ": holds " + motion_format_name(file.format) + " but is named '" + ext +
+                 "'; rename it to " + expected};
+  }
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (Status s = check_motion_content(file.format, file.bytes, path, folder); !s) {
+    return Error{s.error()};
+  }
+  return file;
+}
+
+}  // namespace
+
 Result<Motion> import_motion(const std::string& path, const ImportOptions& options) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return Error{path + ": no such file"};
@@ -390,23 +453,23 @@ Result<Motion> import_motion(const std::string& path, const ImportOptions& optio
                  (ext.empty() ? std::string("(no extension)") : ext) +
                  "' (motion files are .bvh, .fbx, .gltf or .glb)"};
   }
-  const bool bvh = lower_extension(path) == ".bvh";
+  Result<CheckedFile> file = read_and_check(path);
+  if (!file) return Error{file.error()};
+  const bool bvh = file->format == MotionFormat::kBvh;
+  const BvhSummary& summary = file->bvh;
 
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   const aiScene* scene = nullptr;
-  BvhSummary summary;
   try {
-    if (bvh) {
-      Result<std::string> text = read_whole_file(path);
-      if (!text) return Error{text.error()};
-      Result<BvhSummary> checked = check_bvh_text(*text, path);
-      if (!checked) return Error{checked.error()};
-      summary = std::move(checked).value();
-      scene = importer.ReadFileFromMemory(text->data(), text->size(), 0, "bvh");
-    } else {
+    if (file->format == MotionFormat::kGltf || file->format == MotionFormat::kGlb) {
+      file->bytes = std::string();  // Assimp reads it again, with the buffer files beside it
       scene = importer.ReadFile(path, 0);
+    } else {
+      // From the bytes checked, with the reader their content calls for.
+      scene = importer.ReadFileFromMemory(file->bytes.data(), file->bytes.size(), 0,
+                                          motion_format_hint(file->format));
     }
   } catch (const std::bad_alloc&) {
     throw;

@@ -71,7 +71,7 @@ TEST_CASE("import reports files it cannot use, one line naming the file", "[moti
   const std::string one_frame = kSmall.substr(0, kSmall.find("Frames:")) +
                                 "Frames: 1\nFrame Time: 0.0333333\n0 90 0 0 0 0 1 2 3\n";
   fails_with(dir.write("one.bvh", one_frame), "fewer than 2 frames");
-  fails_with(dir.write("broken.glb", "glTF\x02\0\0\0garbage"), "Assimp could not read it");
+  fails_with(dir.write("broken.glb", "glTF\x02\0\0\0garbage"), "a GLB needs a 12-byte header");
   fails_with(dir.write("broken.fbx", "; FBX 7.4.0 project file\nnot really"),
              "Assimp could not read it");
   fails_with(dir.write("broken.gltf", "{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [{}]}"), "");
