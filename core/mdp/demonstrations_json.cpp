@@ -29,7 +29,7 @@ class DemonstrationsJsonReader final : public JsonSaxValues<DemonstrationsJsonRe
 
   // The demonstrations, or the first problem found. parsed is what sax_parse returned;
   // input_bytes is how long the input was.
-  Result<Demonstrations> finish(bool parsed, uint64_t input_bytes);
+  Result<Demonstrations> finish(bool parsed, uint64_t input_bytes, uint64_t skipped_bytes = 0);
 
   bool string(string_t& s) override;
   bool start_object(std::size_t) override;
@@ -323,10 +323,11 @@ bool DemonstrationsJsonReader::parse_error(std::size_t position, const std::stri
   return false;
 }
 
-Result<Demonstrations> DemonstrationsJsonReader::finish(bool parsed, uint64_t input_bytes) {
+Result<Demonstrations> DemonstrationsJsonReader::finish(bool parsed, uint64_t input_bytes,
+                                                        uint64_t skipped_bytes) {
   if (syntax_error_position_ > 0) {
-    return Error{
-        json_syntax_error(source_, syntax_error_position_, syntax_error_what_, input_bytes)};
+    return Error{json_syntax_error(source_, syntax_error_position_ + skipped_bytes,
+                                   syntax_error_what_, input_bytes)};
   }
   if (!parsed || !error_.empty()) {
     if (error_.empty()) error_ = source_ + ": the JSON parser stopped without saying why";
@@ -379,7 +380,7 @@ Result<Demonstrations> load_demonstrations_json(const std::string& path) {
     DemonstrationsJsonReader reader(path);
     const bool parsed = nlohmann::json::sax_parse(input.begin(), input.end(), &reader);
     if (input.failed()) return Error{input.error()};  // the parser saw a cut-off file
-    return reader.finish(parsed, input.bytes_read());
+    return reader.finish(parsed, input.bytes_read(), input.skipped_bytes());
   });
 }
 

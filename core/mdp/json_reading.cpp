@@ -105,6 +105,60 @@ bool JsonFileInput::refill() {
   return len_ > 0;
 }
 
+void JsonFileInput::track(char c) {
+  if (!in_string_) {
+    if (c == '"') {
+      in_string_ = true;
+      string_bytes_ = 0;
+    } else if (c == '[' || c == '{') {
+      if (++depth_ > kMaxJsonNesting) {
+        error_ = path_ + ": values nest deeper than " + std::to_string(kMaxJsonNesting) +
+                 " levels (at byte " + std::to_string(total_ - len_ + pos_) + ")";
+        eof_ = true;
+        pos_ = len_ = 0;
+      }
+    } else if (depth_ > 0) {  // ']' or '}'
+      --depth_;
+    }
+    return;
+  }
+  ++string_bytes_;
+  if (escape_ > 0) {
+    if (escape_ == 5) {  // the byte after the backslash
+      escape_ = c == 'u' ? 4 : 0;
+      escape_code_ = 0;
+      return;
+    }
+    const int digit = std::isdigit(static_cast<unsigned char>(c)) ? c - '0' : (c | 0x20) - 'a' + 10;
+    escape_code_ = escape_code_ << 4 | static_cast<uint32_t>(digit & 15);
+    if (--escape_ > 0 || (escape_code_ >= 0xD800 && escape_code_ <= 0xDBFF)) return;
+  } else if (c == '\\') {
+    escape_ = 5;
+    return;
+  } else if (c == '"') {
+    in_string_ = false;
+    return;
+  }
+  // Cut only between characters: not inside an escape, a surrogate pair or a UTF-8 sequence.
+  if (string_bytes_ >= kMaxJsonStringBytes && pos_ < len_ &&
+      (static_cast<unsigned char>(buffer_[pos_]) & 0xC0) != 0x80) {
+    skip_rest_of_string();
+  }
+}
+
+// Skips to the string's closing quote, which the parser then reads; stops early at a control
+// character (left for the parser to report) or the end of the input.
+void JsonFileInput::skip_rest_of_string() {
+  bool escaped = false;
+  while (pos_ < len_ || refill()) {
+    const char c = buffer_[pos_];
+    if (!escaped && (c == '"' || static_cast<unsigned char>(c) < 0x20)) return;
+    escaped = !escaped && c == '\\';
+    ++pos_;
+    ++skipped_;
+  }
+}
+
 // ---- value kinds and numbers ------------------------------------------------------------------
 
 const char* json_kind_name(JsonKind kind) {

@@ -19,8 +19,17 @@ namespace styleirl {
 // before any byte is read; pipes and other streams are cut off when they pass the limit.
 inline constexpr uint64_t kMaxInterchangeBytes = uint64_t{8} << 30;
 
+// Past these, a file's JSON is cut short as it is read (JsonFileInput): a string's bytes after
+// its first kMaxJsonStringBytes are skipped unread by the parser (the string it sees holds only
+// those first bytes), and nesting deeper than kMaxJsonNesting ends the input with an error.
+// Memory for ignored values is then constant, whatever the file holds.
+inline constexpr uint64_t kMaxJsonStringBytes = uint64_t{1} << 20;
+inline constexpr uint64_t kMaxJsonNesting = 1'000'000;
+
 // A file read in 1 MiB chunks, for nlohmann::json::sax_parse(begin(), end(), handler).
-// Only one chunk is held at a time, so a multi-gigabyte file costs 1 MiB of buffer.
+// Only one chunk is held at a time, so a multi-gigabyte file costs 1 MiB of buffer. Strings
+// and nesting are bounded as above: a reader must refuse any string it keeps that reaches
+// kMaxJsonStringBytes, since that string may have been cut.
 class JsonFileInput {
  public:
   class Iterator;
@@ -43,10 +52,19 @@ class JsonFileInput {
   bool failed() const { return !error_.empty(); }
   const std::string& error() const { return error_; }
   uint64_t bytes_read() const { return total_; }
+  // Bytes of long strings the parser did not see: add to its positions to get the file's.
+  uint64_t skipped_bytes() const { return skipped_; }
 
  private:
   bool at_end();  // refills the buffer when it is used up; true at the end of the input
   bool refill();
+  // Moves past the byte just read, tracking strings and nesting (see kMaxJsonStringBytes).
+  void advance() {
+    const char c = buffer_[pos_++];
+    if (in_string_ || c == '"' || c == '[' || c == '{' || c == ']' || c == '}') track(c);
+  }
+  void track(char c);
+  void skip_rest_of_string();
 
   std::FILE* file_ = nullptr;
   std::string path_;
@@ -56,6 +74,13 @@ class JsonFileInput {
   uint64_t total_ = 0;
   bool eof_ = false;
   std::string error_;
+  // The lexical state of what the parser has read.
+  bool in_string_ = false;
+  int escape_ = 0;            // bytes of a backslash escape still to come (4 hex digits of \u)
+  uint32_t escape_code_ = 0;  // the \u escape's value so far
+  uint64_t string_bytes_ = 0;
+  uint64_t depth_ = 0;
+  uint64_t skipped_ = 0;
 };
 
 // An input iterator over a JsonFileInput; a default-constructed one is the end.
@@ -72,7 +97,7 @@ class JsonFileInput::Iterator {
 
   reference operator*() const { return in_->buffer_[in_->pos_]; }
   Iterator& operator++() {
-    ++in_->pos_;
+    in_->advance();
     return *this;
   }
   Iterator operator++(int) {

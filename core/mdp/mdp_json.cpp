@@ -42,7 +42,7 @@ class MdpJsonReader final : public JsonSaxValues<MdpJsonReader> {
 
   // The MDP, or the first problem found. parsed is what sax_parse returned; input_bytes is
   // how long the input was.
-  Result<Mdp> finish(bool parsed, uint64_t input_bytes);
+  Result<Mdp> finish(bool parsed, uint64_t input_bytes, uint64_t skipped_bytes = 0);
 
   bool string(string_t& s) override;
   bool start_object(std::size_t) override;
@@ -267,6 +267,9 @@ bool MdpJsonReader::string(string_t& s) {
                   " names, the most supported");
     }
     if (s.empty()) return fail(location(slot) + " is an empty string; names must not be empty");
+    if (s.size() >= kMaxJsonStringBytes) {
+      return fail(location(slot) + " is 1 MiB or longer; names must be shorter");
+    }
     if (auto [it, added] = name_index_.emplace(s, names_.size()); !added) {
       return fail(location(slot) + " is " + quote_for_message(s) +
                   ", the same as \"feature_names\"[" + std::to_string(it->second) +
@@ -589,10 +592,10 @@ Result<Mdp> rename_features(const Mdp& mdp, std::vector<std::string> names) {
   return builder.build();
 }
 
-Result<Mdp> MdpJsonReader::finish(bool parsed, uint64_t input_bytes) {
+Result<Mdp> MdpJsonReader::finish(bool parsed, uint64_t input_bytes, uint64_t skipped_bytes) {
   if (syntax_error_position_ > 0) {
-    return Error{
-        json_syntax_error(source_, syntax_error_position_, syntax_error_what_, input_bytes)};
+    return Error{json_syntax_error(source_, syntax_error_position_ + skipped_bytes,
+                                   syntax_error_what_, input_bytes)};
   }
   if (!parsed || !error_.empty()) {
     if (error_.empty()) error_ = source_ + ": the JSON parser stopped without saying why";
@@ -690,7 +693,7 @@ Result<Mdp> load_mdp_json(const std::string& path) {
     MdpJsonReader reader(path);
     const bool parsed = nlohmann::json::sax_parse(input.begin(), input.end(), &reader);
     if (input.failed()) return Error{input.error()};  // the parser saw a cut-off file
-    return reader.finish(parsed, input.bytes_read());
+    return reader.finish(parsed, input.bytes_read(), input.skipped_bytes());
   });
 }
 

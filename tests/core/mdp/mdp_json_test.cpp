@@ -533,3 +533,56 @@ TEST_CASE("mdp json: files", "[mdp_json]") {
     CHECK(save_mdp_json(*odd, path).error() == path + ": feature name 0 is not valid UTF-8");
   }
 }
+
+TEST_CASE("mdp json: ignored values cost constant memory in files", "[mdp_json]") {
+  TempDir dir;
+  auto load = [&](const std::string& text) { return load_mdp_json(dir.write("m.json", text)); };
+  // Strings under unknown keys past 1 MiB are skipped unread, whatever they hold: ASCII, UTF-8
+  // multi-byte characters and escapes (a cut never splits a character or a surrogate pair).
+  for (const std::string& unit : {std::string("x"), std::string("\xC3\xA9"),
+                                  std::string("\\uD83D\\uDE00"), std::string("\\\"")}) {
+    std::string big;
+    while (big.size() < (uint64_t{3} << 20)) big += unit;
+    Result<Mdp> r =
+        load(replaced(kExample, "\"gamma\": 0.9,", "\"gamma\": 0.9, \"note\": \"" + big + "\","));
+    require_ok(r);
+    CHECK(r->num_edges() == 3);
+  }
+  {
+    std::string big(64 << 20, 'y');
+    Result<Mdp> r =
+        load(replaced(kExample, "\"gamma\": 0.9,", "\"gamma\": 0.9, \"note\": \"" + big + "\","));
+    require_ok(r);
+  }
+  // A syntax error after a skipped string is reported at its byte in the file.
+  {
+    const std::string text =
+        replaced(kExample, "\"gamma\": 0.9,",
+                 "\"gamma\": 0.9, \"note\": \"" + std::string(3 << 20, 'z') + "\", ]");
+    Result<Mdp> r = load(text);
+    REQUIRE_FALSE(r.ok());
+    CHECK_THAT(r.error(), Contains("at byte " + std::to_string(text.find(", ]") + 3)));
+  }
+  // A raw control character inside the skipped part is still reported.
+  {
+    std::string big(3 << 20, 'w');
+    big[2 << 20] = '\x01';
+    Result<Mdp> r =
+        load(replaced(kExample, "\"gamma\": 0.9,", "\"gamma\": 0.9, \"note\": \"" + big + "\","));
+    REQUIRE_FALSE(r.ok());
+    CHECK_THAT(r.error(), Contains("not valid JSON"));
+  }
+  // A name the reader keeps must be shorter than 1 MiB (so a cut string is never kept).
+  {
+    Result<Mdp> r = load(replaced(kExample, "\"f1\"", "\"" + std::string(2 << 20, 'n') + "\""));
+    REQUIRE_FALSE(r.ok());
+    CHECK_THAT(r.error(), Contains("\"feature_names\"[1] is 1 MiB or longer"));
+  }
+  // An endless run of '[' under an unknown key ends at the nesting limit, not in memory.
+  {
+    Result<Mdp> r = load(replaced(kExample, "\"gamma\": 0.9,",
+                                  "\"gamma\": 0.9, \"deep\": " + std::string(1'200'000, '[')));
+    REQUIRE_FALSE(r.ok());
+    CHECK_THAT(r.error(), Contains("values nest deeper than 1000000 levels (at byte "));
+  }
+}
