@@ -63,6 +63,14 @@ add_test(NAME "cli: binary fails with one line on a missing file"
 set_tests_properties("cli: binary fails with one line on a missing file" PROPERTIES LABELS cli
                      PASS_REGULAR_EXPRESSION "^styleirl solve: [^\n]*/nonexistent.json[^\n]*\nexit=1\n$")
 
+# Output that cannot be written is a failure, for the binary as for the library.
+add_test(NAME "cli: binary fails when standard output cannot be written"
+         COMMAND sh -c "$0 solve --mdp $1 --weights 0,0,1 2>&1 >/dev/full; echo exit=$?; $0 motion info $2 2>&1 >&-; echo exit=$?"
+                 $<TARGET_FILE:styleirl> ${PROJECT_SOURCE_DIR}/assets/examples/gridworld.mdp.json
+                 ${PROJECT_SOURCE_DIR}/assets/motions/walk.bvh)
+set_tests_properties("cli: binary fails when standard output cannot be written" PROPERTIES LABELS cli
+                     PASS_REGULAR_EXPRESSION "^styleirl solve: writing the output failed: No space left on device\nexit=1\nstyleirl motion info: writing the output failed: Bad file descriptor\nexit=1\n$")
+
 # libFuzzer targets for the file readers (clang; see tests/fuzz/CMakeLists.txt).
 if(STYLEIRL_FUZZ)
   add_subdirectory(fuzz)

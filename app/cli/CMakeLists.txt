@@ -2,6 +2,7 @@
 add_library(styleirl_cli STATIC
   cli.cpp
   options.cpp
+  output_checks.cpp
   json_output.cpp
   grid_world_example.cpp
   solve_command.cpp

@@ -85,7 +85,7 @@ Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out) 
     while (!rest.empty()) {
       const size_t comma = rest.find(',');
       Result<Algorithm> a = parse_algorithm(rest.substr(0, comma));
-      if (!a) return Error{"--learners: " + a.error()};
+      if (!a) return usage_error("--learners: " + a.error());
       algos.push_back(*a);
       rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
     }
@@ -95,7 +95,7 @@ Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out) 
   if (!expert_kind) return Error{expert_kind.error()};
   const std::string kind = expert_kind->value_or("walk");
   if (kind != "walk" && kind != "styled") {
-    return Error{"--expert must be walk or styled, not '" + kind + "'"};
+    return usage_error("--expert must be walk or styled, not '" + kind + "'");
   }
 
   auto t = std::chrono::steady_clock::now();

@@ -6,6 +6,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/options.h"
+#include "app/cli/output_checks.h"
 #include "core/learn/blend.h"
 #include "core/mdp/mdp_json.h"
 #include "core/solve/feature_expectations.h"
@@ -18,7 +19,7 @@ Status run_blend(const std::vector<std::string>& args, std::ostream& out) {
   Result<std::string> mdp_path = o->required("mdp");
   if (!mdp_path) return Error{mdp_path.error()};
   const std::vector<std::string> style_texts = o->all("style");
-  if (style_texts.size() < 2) return Error{"give at least two --style W1,W2,... to blend"};
+  if (style_texts.size() < 2) return usage_error("give at least two --style W1,W2,... to blend");
   std::vector<std::vector<double>> styles;
   for (size_t i = 0; i < style_texts.size(); ++i) {
     Result<std::vector<double>> w =
@@ -35,12 +36,13 @@ Status run_blend(const std::vector<std::string>& args, std::ostream& out) {
     mix = std::move(parsed).value();
   }
   Result<std::vector<double>> w = blend_weights(styles, mix);
-  if (!w) return Error{w.error()};
+  if (!w) return usage_error(w.error());  // styles and mix are all arguments
 
   Result<Mdp> mdp = load_mdp_json(*mdp_path);
   if (!mdp) return Error{mdp.error()};
   Result<Solution> sol = solve_blend(*mdp, styles, mix);
   if (!sol) return Error{sol.error()};
+  if (Status s = check_values_finite(sol->values); !s) return s;
   const std::vector<double> mu =
       mean_policy_feature_expectations(*mdp, sol->policy, mdp->start_states());
   out << "{\"weights\": " << json_array<double>(*w) << ", \"mu\": " << json_array<double>(mu)

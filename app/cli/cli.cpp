@@ -1,7 +1,11 @@
 #include "app/cli/cli.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <functional>
+
+#include "app/cli/options.h"
 
 namespace styleirl::cli {
 
@@ -83,6 +87,49 @@ const std::vector<Command>& commands() {
   return list;
 }
 
+// For `styleirl motion` or `styleirl motion frob`: names the missing or unknown subcommand
+// of a two-word command, or returns false when args[0] starts none.
+bool explain_subcommand(const std::vector<std::string>& args, std::ostream& err) {
+  std::string known;
+  for (const Command& c : commands()) {
+    if (c.words.size() == 2 && c.words[0] == args[0])
+      known += (known.empty() ? "" : ", ") + c.words[1];
+  }
+  if (known.empty()) return false;
+  if (args.size() < 2 || args[1].rfind("--", 0) == 0) {
+    err << "styleirl " << args[0] << ": name a subcommand (" << known << ")\n";
+  } else {
+    err << "styleirl " << args[0] << ": unknown subcommand '" << args[1] << "' (" << known << ")\n";
+  }
+  return true;
+}
+
+// Runs one command; the exit code as run() documents it.
+int run_command(const Command& c, const std::vector<std::string>& rest, std::ostream& out,
+                std::ostream& err) {
+  std::string name;
+  for (const std::string& w : c.words) name += (name.empty() ? "" : " ") + w;
+  try {
+    if (Status s = c.run(rest, out); !s) {
+      err << "styleirl " << name << ": " << without_usage_mark(s.error()) << "\n";
+      return is_usage_error(s.error()) ? 2 : 1;
+    }
+  } catch (const std::bad_alloc&) {
+    err << "styleirl " << name << ": out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {  // a bug, but still one line and no abort
+    err << "styleirl " << name << ": internal error: " << e.what() << "\n";
+    return 1;
+  }
+  errno = 0;
+  if (!out.flush()) {  // a full disk, a closed pipe: the output the command promised is lost
+    err << "styleirl " << name << ": writing the output failed"
+        << (errno ? std::string(": ") + std::strerror(errno) : std::string()) << "\n";
+    return 1;
+  }
+  return 0;
+}
+
 void print_help(std::ostream& out) {
   out << "styleirl: learn behaviour styles with inverse reinforcement learning\n"
          "(Lee & Popovic, SIGGRAPH 2010). File formats: docs/formats.md.\n\n"
@@ -91,8 +138,10 @@ void print_help(std::ostream& out) {
     out << "  styleirl " << c.usage << "\n      " << c.summary << "\n";
   }
   out << "\n  styleirl COMMAND --help   shows a command's usage\n"
-         "exit status: 0 success, 1 the command failed (one line on stderr says why), 2 bad "
-         "usage\n";
+         "exit status: 0 success; 1 the command failed after reading files or computing,\n"
+         "  writing its output included (one line on stderr says why); 2 bad usage, found from\n"
+         "  the arguments alone: an unknown command, subcommand or option, a missing or repeated\n"
+         "  option or value, a value out of range (one line on stderr says which)\n";
 }
 
 }  // namespace
@@ -112,22 +161,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
       out << "usage: styleirl " << c.usage << "\n  " << c.summary << "\n";
       return 0;
     }
-    std::string name;
-    for (const std::string& w : c.words) name += (name.empty() ? "" : " ") + w;
-    try {
-      if (Status s = c.run(rest, out); !s) {
-        err << "styleirl " << name << ": " << s.error() << "\n";
-        return 1;
-      }
-    } catch (const std::bad_alloc&) {
-      err << "styleirl " << name << ": out of memory\n";
-      return 1;
-    } catch (const std::exception& e) {  // a bug, but still one line and no abort
-      err << "styleirl " << name << ": internal error: " << e.what() << "\n";
-      return 1;
-    }
-    return 0;
+    return run_command(c, rest, out, err);
   }
+  if (explain_subcommand(args, err)) return 2;
   err << "styleirl: unknown command '" << args[0] << "' (see styleirl --help)\n";
   return 2;
 }

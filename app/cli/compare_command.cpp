@@ -10,6 +10,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/learn_inputs.h"
+#include "app/cli/output_checks.h"
 #include "core/learn/make_learner.h"
 
 namespace styleirl::cli {
@@ -35,6 +36,11 @@ Status run_compare(const std::vector<std::string>& args, std::ostream& out) {
   if (!o) return Error{o.error()};
   Result<std::optional<std::string>> out_path = o->single("out");
   if (!out_path) return Error{out_path.error()};
+  if (out_path->has_value()) {
+    std::vector<std::string> inputs = o->all("mdp");
+    for (const std::string& d : o->all("demos")) inputs.push_back(d);
+    if (Status s = refuse_output_onto_inputs(**out_path, inputs); !s) return s;
+  }
   Result<LearnInputs> in = read_learn_inputs(*o);
   if (!in) return Error{in.error()};
 

@@ -5,6 +5,7 @@
 
 #include "app/cli/cli.h"
 #include "app/cli/learn_inputs.h"
+#include "app/cli/output_checks.h"
 #include "core/learn/make_learner.h"
 
 namespace styleirl::cli {
@@ -17,9 +18,14 @@ Status run_learn(const std::vector<std::string>& args, std::ostream& out) {
   Result<std::optional<std::string>> algo_name = o->single("algo");
   if (!algo_name) return Error{algo_name.error()};
   Result<Algorithm> algo = parse_algorithm(algo_name->value_or("convex"));
-  if (!algo) return Error{"--algo: " + algo.error()};
+  if (!algo) return usage_error("--algo: " + algo.error());
   Result<std::optional<std::string>> out_path = o->single("out");
   if (!out_path) return Error{out_path.error()};
+  if (out_path->has_value()) {
+    std::vector<std::string> inputs = o->all("mdp");
+    for (const std::string& d : o->all("demos")) inputs.push_back(d);
+    if (Status s = refuse_output_onto_inputs(**out_path, inputs); !s) return s;
+  }
   Result<LearnInputs> in = read_learn_inputs(*o);
   if (!in) return Error{in.error()};
 

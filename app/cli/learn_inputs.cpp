@@ -11,13 +11,13 @@ Result<LearnInputs> read_learn_inputs(const Options& o) {
   const std::vector<std::string> mdps = o.all("mdp");
   const std::vector<std::string> demos = o.all("demos");
   if (mdps.empty() || demos.empty()) {
-    return Error{"give at least one --mdp FILE --demos FILE pair"};
+    return usage_error("give at least one --mdp FILE --demos FILE pair");
   }
   if (mdps.size() != demos.size()) {
-    return Error{
+    return usage_error(
         "--mdp and --demos come in pairs (the i-th demonstrations are in the i-th MDP), "
         "but there are " +
-        std::to_string(mdps.size()) + " --mdp and " + std::to_string(demos.size()) + " --demos"};
+        std::to_string(mdps.size()) + " --mdp and " + std::to_string(demos.size()) + " --demos");
   }
   HorizonMode horizon = HorizonMode::kInfinite;
   if (Result<std::optional<std::string>> h = o.single("horizon"); !h) {
@@ -26,10 +26,10 @@ Result<LearnInputs> read_learn_inputs(const Options& o) {
     if (**h == "example") {
       horizon = HorizonMode::kExampleLength;
     } else if (**h != "infinite") {
-      return Error{
+      return usage_error(
           "--horizon is 'infinite' (the policy's whole discounted sum, the default) or "
           "'example' (truncated to each example's length), got '" +
-          **h + "'"};
+          **h + "'");
     }
   }
   LearnerOptions options;
@@ -52,7 +52,7 @@ Result<LearnInputs> read_learn_inputs(const Options& o) {
     if (!list) return Error{list.error()};
     options.initial_weights = *list;
   }
-  if (Status s = options.stop.validate(); !s) return Error{"options: " + s.error()};
+  if (Status s = options.stop.validate(); !s) return usage_error("options: " + s.error());
 
   std::vector<std::pair<std::string, std::string>> pairs;
   for (size_t i = 0; i < mdps.size(); ++i) pairs.emplace_back(mdps[i], demos[i]);

@@ -38,17 +38,18 @@ std::string warnings_json(const std::vector<std::string>& warnings) {
 Status run_motion_info(const std::vector<std::string>& args, std::ostream& out) {
   Result<MotionArgs> parsed = parse_motion_args(args, {}, {});
   if (!parsed) return Error{parsed.error()};
-  if (parsed->paths.empty()) return Error{"name at least one motion file"};
+  if (parsed->paths.empty()) return usage_error("name at least one motion file");
   ImportOptions import;
   NormalizeOptions normalize;
   if (Status s = read_motion_options(parsed->options, import, normalize); !s) return s;
 
   int failed = 0;
+  std::string first_error;
   for (const std::string& file : parsed->paths) {
     NormalizeReport report;
     Result<Motion> m = load_motion(file, import, normalize, &report);
     if (!m) {
-      ++failed;
+      if (failed++ == 0) first_error = m.error();
       out << "{\"file\": " << json_string(file) << ", \"error\": " << json_string(m.error())
           << "}\n";
       continue;
@@ -74,7 +75,7 @@ Status run_motion_info(const std::vector<std::string>& args, std::ostream& out) 
   }
   if (failed > 0) {
     return Error{std::to_string(failed) + " of " + std::to_string(parsed->paths.size()) +
-                 " files could not be used (see their \"error\")"};
+                 " files could not be used; the first: " + first_error};
   }
   return {};
 }

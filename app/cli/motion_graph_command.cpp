@@ -9,6 +9,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/motion_options.h"
+#include "app/cli/output_checks.h"
 #include "core/motion/graph/motion_library.h"
 
 namespace styleirl::cli {
@@ -73,7 +74,7 @@ Status run_motion_graph(const std::vector<std::string>& args, std::ostream& out)
   Result<MotionArgs> parsed =
       parse_motion_args(args, {"out", "threshold"}, {"no-segment", "mirror"});
   if (!parsed) return Error{parsed.error()};
-  if (parsed->paths.empty()) return Error{"name at least one motion file or directory"};
+  if (parsed->paths.empty()) return usage_error("name at least one motion file or directory");
   const Options& o = parsed->options;
   LibraryOptions options;
   if (Status s = read_library_options(o, options); !s) return s;
@@ -83,6 +84,11 @@ Status run_motion_graph(const std::vector<std::string>& args, std::ostream& out)
   if (!out_path) return Error{out_path.error()};
 
   const auto start = std::chrono::steady_clock::now();
+  if (out_path->has_value()) {
+    Result<std::vector<std::string>> inputs = collect_motion_files(parsed->paths);
+    if (!inputs) return Error{inputs.error()};
+    if (Status s = refuse_output_onto_inputs(**out_path, *inputs); !s) return s;
+  }
   Result<LibraryAndGraph> loaded = load_library_and_graph(parsed->paths, options, *graph_params);
   if (!loaded) return Error{loaded.error()};
   const MotionLibrary& lib = loaded->lib;

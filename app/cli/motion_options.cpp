@@ -27,7 +27,7 @@ Status read_motion_options(const Options& o, ImportOptions& import, NormalizeOpt
   if (!units) return Error{units.error()};
   if (units->has_value()) {
     const std::optional<LengthUnit> u = parse_unit(**units);
-    if (!u) return Error{"--units must be m, cm, mm, cmu or in, got '" + **units + "'"};
+    if (!u) return usage_error("--units must be m, cm, mm, cmu or in, got '" + **units + "'");
     normalize.units = *u;
   }
   Result<std::optional<std::string>> up = o.single("up");
@@ -35,7 +35,7 @@ Status read_motion_options(const Options& o, ImportOptions& import, NormalizeOpt
   if (up->has_value()) {
     const std::string& s = **up;
     if (s.size() != 2 || (s[0] != '+' && s[0] != '-') || s[1] < 'x' || s[1] > 'z') {
-      return Error{"--up must be one of +x, -x, +y, -y, +z, -z, got '" + s + "'"};
+      return usage_error("--up must be one of +x, -x, +y, -y, +z, -z, got '" + s + "'");
     }
     normalize.up_axis = s[1] - 'x';
     normalize.up_negative = s[0] == '-';
@@ -48,7 +48,7 @@ Status read_motion_options(const Options& o, ImportOptions& import, NormalizeOpt
     } else if (**offset == "ignore") {
       normalize.root_offset = RootOffsetRule::kIgnore;
     } else {
-      return Error{"--root-offset must be add or ignore, got '" + **offset + "'"};
+      return usage_error("--root-offset must be add or ignore, got '" + **offset + "'");
     }
   }
   Result<int64_t> animation = o.integer("animation", 0, 0, 1 << 20);
@@ -70,7 +70,7 @@ Result<MotionGraphParams> read_graph_options(const Options& o) {
   Result<double> threshold = o.real("threshold", params.threshold_m);
   if (!threshold) return Error{threshold.error()};
   params.threshold_m = *threshold;
-  if (Status s = params.validate(); !s) return Error{"--threshold: " + s.error()};
+  if (Status s = params.validate(); !s) return usage_error("--threshold: " + s.error());
   return params;
 }
 

@@ -10,6 +10,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/motion_options.h"
+#include "app/cli/output_checks.h"
 #include "core/motion/graph/motion_library.h"
 #include "core/motion/io/bvh_writer.h"
 #include "core/motion/playback/clip_path.h"
@@ -17,6 +18,9 @@
 namespace styleirl::cli {
 
 namespace {
+
+// Longer blends than this are no transition any more (and their frame counts could overflow).
+constexpr double kMaxBlendSeconds = 10;
 
 Result<std::vector<int>> parse_path(const std::string& text) {
   std::vector<int> ids;
@@ -30,11 +34,11 @@ Result<std::vector<int>> parse_path(const std::string& text) {
       used = 0;
     }
     if (used == 0 || used != item.size() || id < 0) {
-      return Error{"--path: \"" + item + "\" is not a clip id (a whole number, 0 or more)"};
+      return usage_error("--path: \"" + item + "\" is not a clip id (a whole number, 0 or more)");
     }
     ids.push_back(id);
   }
-  if (ids.empty()) return Error{"--path: name at least one clip id"};
+  if (ids.empty()) return usage_error("--path: name at least one clip id");
   return ids;
 }
 
@@ -54,7 +58,7 @@ Status run_motion_play(const std::vector<std::string>& args, std::ostream& out) 
       parse_motion_args(args, {"path", "out", "blend", "foot-blend", "threshold"},
                         {"no-cleanup", "no-segment", "mirror"});
   if (!parsed) return Error{parsed.error()};
-  if (parsed->paths.empty()) return Error{"name at least one motion file or directory"};
+  if (parsed->paths.empty()) return usage_error("name at least one motion file or directory");
   const Options& o = parsed->options;
   LibraryOptions options;
   if (Status s = read_library_options(o, options); !s) return s;
@@ -71,12 +75,24 @@ Status run_motion_play(const std::vector<std::string>& args, std::ostream& out) 
   Result<double> foot_blend = o.real("foot-blend", params.cleanup.blend_s);
   if (!foot_blend) return Error{foot_blend.error()};
   params.cleanup.blend_s = *foot_blend;
-  if (Status s = params.validate(); !s) return s;
+  for (const auto& [name, seconds] :
+       {std::pair{"--blend", *blend}, {"--foot-blend", *foot_blend}}) {
+    if (!(seconds >= 0 && seconds <= kMaxBlendSeconds)) {
+      return usage_error(std::string(name) + " must be between 0 and " +
+                         json_number(kMaxBlendSeconds) + " seconds, got " + json_number(seconds));
+    }
+  }
+  if (Status s = params.validate(); !s) return usage_error(s.error());
   Result<MotionGraphParams> graph_params = read_graph_options(o);
   if (!graph_params) return Error{graph_params.error()};
   Result<std::optional<std::string>> out_path = o.single("out");
   if (!out_path) return Error{out_path.error()};
 
+  if (out_path->has_value()) {
+    Result<std::vector<std::string>> inputs = collect_motion_files(parsed->paths);
+    if (!inputs) return Error{inputs.error()};
+    if (Status s = refuse_output_onto_inputs(**out_path, *inputs); !s) return s;
+  }
   Result<LibraryAndGraph> loaded = load_library_and_graph(parsed->paths, options, *graph_params);
   if (!loaded) return Error{loaded.error()};
   const MotionLibrary& lib = loaded->lib;

@@ -1,6 +1,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/options.h"
+#include "app/cli/output_checks.h"
 #include "core/mdp/demonstrations_json.h"
 #include "core/mdp/mdp_json.h"
 #include "core/solve/feature_expectations.h"
@@ -16,7 +17,8 @@ Status run_mu(const std::vector<std::string>& args, std::ostream& out) {
   Result<std::string> mdp_path = o->required("mdp");
   if (!mdp_path) return Error{mdp_path.error()};
   if (o->has("weights") == o->has("demos")) {
-    return Error{"give exactly one of --weights (a policy's mu) and --demos (the examples' mu)"};
+    return usage_error(
+        "give exactly one of --weights (a policy's mu) and --demos (the examples' mu)");
   }
   Result<Mdp> mdp = load_mdp_json(*mdp_path);
   if (!mdp) return Error{mdp.error()};
@@ -29,6 +31,7 @@ Status run_mu(const std::vector<std::string>& args, std::ostream& out) {
     if (!w) return Error{w.error()};
     Result<Solution> sol = solve(*mdp, *w);
     if (!sol) return Error{"--weights: " + sol.error()};
+    if (Status s = check_values_finite(sol->values); !s) return Error{"--weights: " + s.error()};
     mu = mean_policy_feature_expectations(*mdp, sol->policy, mdp->start_states());
   } else {
     Result<std::string> path = o->required("demos");

@@ -37,6 +37,14 @@ class Options {
   std::set<std::string> flags_;
 };
 
+// Bad usage, found from the arguments alone (an unknown or repeated option, a missing value, a
+// number out of range): run() exits 2 for it, and 1 for every other Error. Every error of
+// Options and parse_number_list is one. The mark is a leading byte no message starts with.
+Error usage_error(const std::string& message);
+bool is_usage_error(const std::string& message);
+// The message without the mark.
+std::string without_usage_mark(const std::string& message);
+
 // "1,-0.5,2e-3" -> {1, -0.5, 0.002}; errors name the bad entry.
 Result<std::vector<double>> parse_number_list(const std::string& text, const std::string& what);
 

@@ -22,7 +22,7 @@ Result<RandomMdpSpec> random_mdp_spec(const Options& o, const RandomMdpSpec& def
   spec.features = static_cast<int>(*features);
   spec.seed = static_cast<uint64_t>(*seed);
   spec.gamma = *gamma;
-  if (Status s = spec.validate(); !s) return Error{s.error()};
+  if (Status s = spec.validate(); !s) return usage_error(s.error());
   return spec;
 }
 

@@ -3,6 +3,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/options.h"
+#include "app/cli/output_checks.h"
 #include "core/mdp/mdp_json.h"
 #include "core/solve/optimal_policy.h"
 
@@ -18,7 +19,13 @@ Result<SolveParams> solve_params(const Options& o) {
     Result<std::vector<double>> list = parse_number_list(**p, "--priority");
     if (!list) return Error{list.error()};
     for (double f : *list) {
-      if (f != static_cast<int>(f)) return Error{"--priority lists feature indices (integers)"};
+      if (f != static_cast<int>(f))
+        return usage_error("--priority lists feature indices (integers)");
+      for (const int seen : params.feature_priority) {
+        if (seen == static_cast<int>(f)) {
+          return usage_error("--priority lists feature " + std::to_string(seen) + " twice");
+        }
+      }
       params.feature_priority.push_back(static_cast<int>(f));
     }
   }
@@ -44,10 +51,15 @@ Status run_solve(const std::vector<std::string>& args, std::ostream& out) {
   Result<std::optional<std::string>> out_path = o->single("out");
   if (!out_path) return Error{out_path.error()};
 
+  if (out_path->has_value()) {
+    if (Status s = refuse_output_onto_inputs(**out_path, {*mdp_path}); !s) return s;
+  }
+
   Result<Mdp> mdp = load_mdp_json(*mdp_path);
   if (!mdp) return Error{mdp.error()};
   Result<Solution> sol = solve(*mdp, *w, *params);
   if (!sol) return Error{"--weights: " + sol.error()};
+  if (Status s = check_values_finite(sol->values); !s) return Error{"--weights: " + s.error()};
 
   auto write = [&](std::ostream& s) {
     s << "{\"policy\": ";

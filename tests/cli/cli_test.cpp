@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -91,23 +92,32 @@ TEST_CASE("bad command lines get one clear line and a non-zero exit", "[cli]") {
   const std::vector<Case> cases = {
       {{}, 2, "usage"},
       {{"frobnicate"}, 2, "unknown command 'frobnicate'"},
-      {{"solve", "--weights", "1,2,3"}, 1, "option --mdp is required"},
-      {{"solve", "--mdp", kMdp}, 1, "option --weights is required"},
-      {{"solve", "--mdp", kMdp, "--weights", "1,x,3"}, 1, "entry 2 ('x') is not a finite number"},
+      {{"solve", "--weights", "1,2,3"}, 2, "option --mdp is required"},
+      {{"solve", "--mdp", kMdp}, 2, "option --weights is required"},
+      {{"solve", "--mdp", kMdp, "--weights", "1,x,3"}, 2, "entry 2 ('x') is not a finite number"},
       {{"solve", "--mdp", kMdp, "--weights", "1,2"}, 1, "expected 3 weights"},
-      {{"solve", "--mdp", kMdp, "--weights", "1,nan,2"}, 1, "not a finite number"},
-      {{"solve", "--mdp", kMdp, "--weights", "1,2,3", "--bogus", "1"}, 1, "unknown option --bogus"},
-      {{"solve", "--mdp", kMdp, "--weights"}, 1, "needs a value"},
+      {{"solve", "--mdp", kMdp, "--weights", "1,nan,2"}, 2, "not a finite number"},
+      {{"solve", "--mdp", kMdp, "--weights", "1,2,3", "--bogus", "1"}, 2, "unknown option --bogus"},
+      {{"solve", "--mdp", kMdp, "--weights"}, 2, "needs a value"},
       {{"solve", "--mdp", "/nonexistent/x.json", "--weights", "1"}, 1, "/nonexistent/x.json"},
-      {{"solve", "--mdp", kMdp, "--mdp", kMdp, "--weights", "1,2,3"}, 1, "more than once"},
-      {{"solve", "--mdp", kMdp, "--weights", "1,2,3", "--priority", "0,0"}, 1, "twice"},
-      {{"mu", "--mdp", kMdp}, 1, "exactly one of --weights"},
-      {{"mu", "--mdp", kMdp, "--weights", "1,1,1", "--demos", kDemos}, 1, "exactly one of"},
+      {{"solve", "--mdp", kMdp, "--mdp", kMdp, "--weights", "1,2,3"}, 2, "more than once"},
+      {{"solve", "--mdp", kMdp, "--weights", "1,2,3", "--priority", "0,0"}, 2, "twice"},
+      {{"mu", "--mdp", kMdp}, 2, "exactly one of --weights"},
+      {{"mu", "--mdp", kMdp, "--weights", "1,1,1", "--demos", kDemos}, 2, "exactly one of"},
       {{"mu", "--mdp", kMdp, "--demos", kMdp}, 1, kMdp},
-      {{"bench", "solve", "--states", "0"}, 1, "--states must be between"},
-      {{"bench", "solve", "--states", "ten"}, 1, "needs an integer"},
-      {{"bench", "solve", "--gamma", "1.5", "--states", "10"}, 1, "--gamma must be in (0, 1)"},
+      {{"bench", "solve", "--states", "0"}, 2, "--states must be between"},
+      {{"bench", "solve", "--states", "ten"}, 2, "needs an integer"},
+      {{"bench", "solve", "--gamma", "1.5", "--states", "10"}, 2, "--gamma must be in (0, 1)"},
       {{"demo", "--assets", "/nonexistent"}, 1, "/nonexistent"},
+      {{"solve", "--mdp", kMdp, "--weights", "1,2,3", "stray"}, 2, "unexpected argument 'stray'"},
+      {{"motion"}, 2, "styleirl motion: name a subcommand (info, graph, starter, bench, play"},
+      {{"motion", "--units", "m"}, 2, "styleirl motion: name a subcommand"},
+      {{"motion", "frob"}, 2, "styleirl motion: unknown subcommand 'frob' (info, graph,"},
+      {{"bench"}, 2, "styleirl bench: name a subcommand (solve, learn)"},
+      {{"solve", "--mdp", kMdp, "--weights", "1e308,1e308,1e308"},
+       1,
+       "--weights: the value of state 0 overflows a double"},
+      {{"mu", "--mdp", kMdp, "--weights", "1e308,1e308,1e308"}, 1, "overflows a double"},
   };
   for (const Case& c : cases) {
     std::string joined;
@@ -116,11 +126,62 @@ TEST_CASE("bad command lines get one clear line and a non-zero exit", "[cli]") {
     Run r = run(c.args);
     CHECK(r.code == c.code);
     CHECK_THAT(r.err, Catch::Contains(c.message));
-    if (c.code == 1) {
-      CHECK(r.err.find('\n') == r.err.size() - 1);  // exactly one line
-      CHECK(r.out.empty());
-    }
+    if (c.args.empty()) continue;                 // the usage text
+    CHECK(r.err.find('\n') == r.err.size() - 1);  // exactly one line
+    CHECK(r.out.empty());
   }
+}
+
+namespace {
+
+// A stream whose every write fails, as standard output does on a full disk or a closed pipe.
+class FailingBuffer : public std::streambuf {
+ protected:
+  int_type overflow(int_type) override { return traits_type::eof(); }
+  std::streamsize xsputn(const char*, std::streamsize) override { return 0; }
+};
+
+}  // namespace
+
+TEST_CASE("a failed write of the output is a failure with one line", "[cli]") {
+  FailingBuffer failing;
+  for (const std::vector<std::string>& args :
+       std::vector<std::vector<std::string>>{{"solve", "--mdp", kMdp, "--weights", "0,0,1"},
+                                             {"mu", "--mdp", kMdp, "--demos", kDemos}}) {
+    std::ostream out(&failing);
+    std::ostringstream err;
+    INFO(args[0]);
+    CHECK(styleirl::cli::run(args, out, err) == 1);
+    CHECK_THAT(err.str(), Catch::StartsWith("styleirl " + args[0] + ": writing the output failed"));
+    const std::string text = err.str();
+    CHECK(std::count(text.begin(), text.end(), '\n') == 1);
+  }
+}
+
+TEST_CASE("--out may not name an input, by any path", "[cli]") {
+  TempDir tmp;
+  const fs::path mdp = tmp.path / "m.json", demos = tmp.path / "d.json";
+  fs::copy_file(kMdp, mdp);
+  fs::copy_file(kDemos, demos);
+  const std::string before = read_file(mdp);
+  fs::create_symlink(mdp, tmp.path / "link.json");
+  fs::create_hard_link(demos, tmp.path / "hard.json");
+  const std::string dotted = (tmp.path / "." / "m.json").string();
+  for (const std::string& out : {mdp.string(), (tmp.path / "link.json").string(), dotted}) {
+    INFO(out);
+    Run r = run({"solve", "--mdp", mdp.string(), "--weights", "0,0,1", "--out", out});
+    CHECK(r.code == 1);
+    CHECK_THAT(r.err, Catch::Contains("--out " + out + " is the input " + mdp.string()));
+  }
+  Run learn = run({"learn", "--mdp", mdp.string(), "--demos", demos.string(), "--max-iter", "2",
+                   "--out", (tmp.path / "hard.json").string()});
+  CHECK(learn.code == 1);
+  CHECK_THAT(learn.err, Catch::Contains("is the input " + demos.string()));
+  Run compare = run({"compare", "--mdp", mdp.string(), "--demos", demos.string(), "--max-iter", "2",
+                     "--out", mdp.string()});
+  CHECK(compare.code == 1);
+  CHECK(read_file(mdp) == before);
+  CHECK(read_file(demos) == read_file(kDemos));
 }
 
 TEST_CASE("--help documents every command", "[cli]") {
@@ -129,6 +190,7 @@ TEST_CASE("--help documents every command", "[cli]") {
   for (const char* word : {"solve", "mu", "bench solve", "demo", "example"}) {
     CHECK_THAT(r.out, Catch::Contains(std::string("styleirl ") + word));
   }
+  CHECK_THAT(r.out, Catch::Contains("2 bad usage, found from\n  the arguments alone"));
   Run s = run({"solve", "--help"});
   CHECK(s.code == 0);
   CHECK_THAT(s.out, Catch::Contains("--weights"));
@@ -201,6 +263,7 @@ TEST_CASE("blend solves the interpolated style; the ends equal the styles themse
   CHECK(j["mu"].size() == 3);
   CHECK(j["policy"].size() == 53);
 
+  // Bad usage exits 2; weights that do not fit the MDP are found after reading it: 1.
   for (const auto& [args, message] : std::vector<std::pair<std::vector<std::string>, std::string>>{
            {{"blend", "--mdp", kMdp, "--style", dry}, "at least two --style"},
            {{"blend", "--mdp", kMdp, "--style", dry, "--style", wet, "--mix", "1"}, "coefficient"},
@@ -210,7 +273,7 @@ TEST_CASE("blend solves the interpolated style; the ends equal the styles themse
            {{"blend", "--mdp", kMdp, "--style", dry, "--style", "x"}, "--style 2"}}) {
     INFO(message);
     Run r = run(args);
-    CHECK(r.code == 1);
+    CHECK(r.code == (message == "expected 3 weights" ? 1 : 2));
     CHECK_THAT(r.err, Catch::Contains(message));
   }
 }

@@ -82,9 +82,10 @@ TEST_CASE("learn takes several MDP and demonstrations pairs and writes --out", "
 }
 
 TEST_CASE("learn reports bad input in one line", "[cli][learn]") {
-  auto error = [](std::vector<std::string> args) {
+  // Bad usage (found from the arguments alone) exits 2, a failure after reading files 1.
+  auto error = [](std::vector<std::string> args, int code = 2) {
     Run r = run(args);
-    CHECK(r.code == 1);
+    CHECK(r.code == code);
     CHECK(r.out.empty());
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     return r.err;
@@ -98,13 +99,12 @@ TEST_CASE("learn reports bad input in one line", "[cli][learn]") {
             .find("--horizon") != std::string::npos);
   CHECK(error({"learn", "--mdp", kMdp, "--demos", kDemos, "--max-iter", "0"}).find("--max-iter") !=
         std::string::npos);
-  CHECK(error({"learn", "--mdp", kMdp, "--demos", kDemos, "--initial", "1,2"})
+  CHECK(error({"learn", "--mdp", kMdp, "--demos", kDemos, "--initial", "1,2"}, 1)
             .find("initial_weights has 2 entries") != std::string::npos);
-  CHECK(
-      error({"learn", "--mdp", "/nonexistent.json", "--demos", kDemos}).find("/nonexistent.json") !=
-      std::string::npos);
+  CHECK(error({"learn", "--mdp", "/nonexistent.json", "--demos", kDemos}, 1)
+            .find("/nonexistent.json") != std::string::npos);
   // Demonstrations that do not fit the MDP: a random MDP's demos against the grid world.
-  CHECK(error({"learn", "--mdp", kMdp, "--demos", kMdp}).find(kMdp) != std::string::npos);
+  CHECK(error({"learn", "--mdp", kMdp, "--demos", kMdp}, 1).find(kMdp) != std::string::npos);
 }
 
 TEST_CASE("compare prints the table and the best-distance curves", "[cli][compare]") {

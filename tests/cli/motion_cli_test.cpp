@@ -51,7 +51,8 @@ TEST_CASE("motion info prints one JSON line per file", "[cli][motion]") {
   const std::string walk = write_walk(dir, "walk.bvh");
   Run r = run({"motion", "info", walk, dir.file("missing.bvh")});
   CHECK(r.code == 1);
-  CHECK(r.err == "styleirl motion info: 1 of 2 files could not be used (see their \"error\")\n");
+  CHECK(r.err == "styleirl motion info: 1 of 2 files could not be used; the first: " +
+                     dir.file("missing.bvh") + ": no such file\n");
   const std::vector<json> j = lines(r.out);
   REQUIRE(j.size() == 2);
   CHECK(j[0]["file"] == walk);
@@ -83,9 +84,9 @@ TEST_CASE("motion info takes the units and the up axis when stated", "[cli][moti
   CHECK(j["root_travel_m"].get<double>() == Approx(200));
   CHECK(run({"motion", "info", walk, "--up", "+z"}).code == 0);
   Run bad = run({"motion", "info", walk, "--units", "furlong"});
-  CHECK(bad.code == 1);
+  CHECK(bad.code == 2);
   CHECK(bad.err == "styleirl motion info: --units must be m, cm, mm, cmu or in, got 'furlong'\n");
-  CHECK(run({"motion", "info", walk, "--up", "y"}).code == 1);
+  CHECK(run({"motion", "info", walk, "--up", "y"}).code == 2);
   CHECK(run({"motion", "info", walk, "--units"}).err ==
         "styleirl motion info: option --units needs a value\n");
   CHECK(run({"motion", "info"}).err == "styleirl motion info: name at least one motion file\n");
@@ -125,7 +126,7 @@ TEST_CASE("motion graph summarizes clips, edges and components; --out has them a
   testing::TempDir empty;
   CHECK(run({"motion", "graph", empty.path().string()}).err ==
         "styleirl motion graph: no motion files (.bvh, .fbx, .gltf, .glb) found\n");
-  CHECK(run({"motion", "graph", dir.path().string(), "--threshold", "-1"}).code == 1);
+  CHECK(run({"motion", "graph", dir.path().string(), "--threshold", "-1"}).code == 2);
 }
 
 TEST_CASE("motion info and graph on the real cmu_daz set", "[cli][motion][mocap]") {
@@ -161,7 +162,7 @@ TEST_CASE("motion starter writes the library; motion bench times a generated set
   CHECK(b["files"] == 12);
   CHECK(b["clips"].get<int>() >= 12);
   CHECK(b["seconds"].get<double>() > 0);
-  CHECK(run({"motion", "bench", "--clips", "0"}).code == 1);
+  CHECK(run({"motion", "bench", "--clips", "0"}).code == 2);
 }
 
 TEST_CASE("motion play writes a path of clips as one BVH take, its feet planted", "[cli][motion]") {
@@ -221,8 +222,14 @@ TEST_CASE("motion play refuses bad paths and options with one line", "[cli][moti
   CHECK(err({"--path", "0,-1"}).find("\"-1\" is not a clip id") != std::string::npos);
   CHECK(err({"--path", "0,9"}) ==
         "styleirl motion play: --path: clip 9 does not exist; there are 2 clips (0-1)\n");
-  CHECK(err({"--path", "0,1", "--blend", "-0.2"}) ==
-        "styleirl motion play: the transition blend time must be 0 s or more, not -0.200000\n");
+  CHECK(
+      err({"--path", "0,1", "--blend", "-0.2"}) ==
+      "styleirl motion play: --blend must be between 0 and 10 seconds, got -0.20000000000000001\n");
+  CHECK(err({"--path", "0,1", "--blend", "1e9"}) ==
+        "styleirl motion play: --blend must be between 0 and 10 seconds, got 1000000000\n");
+  CHECK(
+      err({"--path", "0,1", "--foot-blend", "11"}).find("--foot-blend must be between 0 and 10") !=
+      std::string::npos);
   CHECK(err({"--path", "0", "--out", "/nonexistent/dir/take.bvh"}).find("/nonexistent/dir") !=
         std::string::npos);
   CHECK(run({"motion", "play", "--path", "0"}).err ==
@@ -240,4 +247,77 @@ TEST_CASE("motion graph --mirror adds every take mirrored", "[cli][motion][mirro
   CHECK(b["takes"].get<int>() == 2 * a["takes"].get<int>());
   CHECK(b["clips"].get<int>() == 2 * a["clips"].get<int>());
   CHECK(b["largest_component"].get<int>() >= 2 * a["largest_component"].get<int>());
+}
+
+TEST_CASE("motion commands keep the exit-status contract on hostile input", "[cli][motion]") {
+  testing::TempDir dir;
+  const std::string walk = write_walk(dir, "walk.bvh");
+  const std::string before = testing::read_file(walk);
+  // --out onto the take played, by its name or through a link: refused, the take unchanged.
+  testing::TempDir elsewhere;
+  std::filesystem::create_symlink(walk, elsewhere.file("link.bvh"));
+  for (const std::string& out : {walk, elsewhere.file("link.bvh")}) {
+    Run r = run({"motion", "play", dir.path().string(), "--path", "0", "--out", out});
+    CHECK(r.code == 1);
+    CHECK(r.err == "styleirl motion play: --out " + out + " is the input " + walk +
+                       "; writing it would replace it (choose another file)\n");
+  }
+  CHECK(testing::read_file(walk) == before);
+  // motion info repeats the first file's reason on stderr.
+  const std::string gltf = dir.write(
+      "passwd.gltf",
+      R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 4, "uri": "../../../etc/passwd"}]})");
+  Run info = run({"motion", "info", gltf});
+  CHECK(info.code == 1);
+  CHECK(info.err == "styleirl motion info: 1 of 1 files could not be used; the first: " + gltf +
+                        ": buffer 0's uri '../../../etc/passwd' climbs out of the glTF's folder\n");
+  CHECK(json::parse(info.out)["error"].get<std::string>().find("climbs out") != std::string::npos);
+  // A tiny Frame Time is refused with its line, not reported as an infinite frame rate.
+  std::string text = before;
+  const size_t at = text.find("Frame Time:");
+  REQUIRE(at != std::string::npos);
+  text.replace(at, text.find('\n', at) - at, "Frame Time: 1e-300");
+  const std::string fast = dir.write("fast.bvh", text);
+  Run tiny = run({"motion", "info", fast});
+  CHECK(tiny.code == 1);
+  CHECK_THAT(tiny.err, Catch::Contains(fast + ": line "));
+  CHECK_THAT(tiny.err,
+             Catch::Contains("the Frame Time must be from 0.0001 to 10 seconds, got 1e-300"));
+  // --blend far beyond a transition is bad usage.
+  Run blend = run({"motion", "play", walk, "--path", "0", "--blend", "1e9"});
+  CHECK(blend.code == 2);
+  CHECK(blend.out.empty());
+}
+
+TEST_CASE("motion graph over a folder survives any one bad file in it", "[cli][motion]") {
+  testing::TempDir dir;
+  write_walk(dir, "walk.bvh");
+  std::string deep =
+      "HIERARCHY\nROOT j0\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
+  for (int k = 1; k < 200000; ++k) deep += "JOINT j" + std::to_string(k) + "\n{\nOFFSET 0 1 0\n";
+  std::string claims = "glTF";
+  claims += std::string("\x02\0\0\0\xff\xff\xff\xff", 8);
+  claims.resize(4096, '\0');
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"deep.glb", deep},
+      {"claims.glb", claims},
+      {"nested.gltf", R"({"asset": {"version": "2.0"}, "extras": )" + std::string(200000, '[') +
+                          std::string(200000, ']') + "}"},
+      {"obj.fbx", "v 0 0 0\n"},
+      {"empty.bvh", ""},
+      {"binary.fbx", std::string("Kaydara FBX Binary  \0\x1a\0\xe8\x1c\0\0\xff\xff\xff\x7f", 31)},
+  };
+  for (const auto& [name, content] : bad) dir.write(name, content);
+  Run r = run({"motion", "graph", dir.path().string(), "--no-segment"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["files"] == 7);
+  CHECK(j["takes"] == 1);
+  REQUIRE(j["errors"].size() == bad.size());
+  for (const auto& e : j["errors"]) {
+    const std::string line = e.get<std::string>();
+    CHECK(line.find('\n') == std::string::npos);
+    CHECK(line.rfind(dir.path().string() + "/", 0) == 0);
+  }
 }

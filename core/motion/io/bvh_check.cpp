@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "core/motion/io/motion_import.h"
@@ -259,9 +260,10 @@ Result<BvhSummary> check_bvh_text(std::string_view text, const std::string& name
   {
     Result<double> t = r.number("the Frame Time");
     if (!t) return Error{t.error()};
-    if (!(*t > 0) || *t > 10) {
-      return r.error("the Frame Time must be a positive number of seconds, got " +
-                     std::to_string(*t));
+    if (!(*t >= kBvhMinFrameTime) || *t > 10) {
+      char shown[32];
+      std::snprintf(shown, sizeof shown, "%g", *t);
+      return r.error("the Frame Time must be from 0.0001 to 10 seconds, got " + std::string(shown));
     }
     s.frame_time = *t;
   }

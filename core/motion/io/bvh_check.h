@@ -34,6 +34,7 @@ struct BvhSummary {
 // Limits on what the check accepts (far beyond any real skeleton).
 inline constexpr int kBvhMaxDepth = 128;
 inline constexpr int kBvhMaxJoints = 2048;
+inline constexpr double kBvhMinFrameTime = 1e-4;  // 10,000 frames a second
 
 // name is used in messages ("NAME: line 12: ...").
 Result<BvhSummary> check_bvh_text(std::string_view text, const std::string& name);

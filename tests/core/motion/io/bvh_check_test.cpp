@@ -174,9 +174,12 @@ TEST_CASE("malformed motion sections are rejected one by one", "[motion][bvh_che
   fails_with(bvh(kHeader, "0", ""), "declares 0 frames: there is no motion to import");
   fails_with(bvh(kHeader, "99999999999"), "declares an implausible 99999999999 frames");
   fails_with(replace(bvh(), "Frame Time: 0.0333333", "Frame Time: 0"),
-             "the Frame Time must be a positive number of seconds");
+             "the Frame Time must be from 0.0001 to 10 seconds, got 0");
   fails_with(replace(bvh(), "Frame Time: 0.0333333", "Frame Time: -0.1"),
-             "the Frame Time must be a positive number of seconds");
+             "the Frame Time must be from 0.0001 to 10 seconds, got -0.1");
+  // A tiny Frame Time would be an infinite frame rate: refused with its line (issue 14).
+  fails_with(replace(bvh(), "Frame Time: 0.0333333", "Frame Time: 1e-300"),
+             "line 18: the Frame Time must be from 0.0001 to 10 seconds, got 1e-300");
   fails_with(replace(bvh(), "Frame Time: 0.0333333", "Frame Time: fast"),
              "the Frame Time is not a number: 'fast'");
   fails_with(replace(bvh(), "Frame Time: 0.0333333", "Time: 0.03"),
