@@ -115,6 +115,15 @@ target_compile_definitions(styleirl_motion_cli_tests PRIVATE
 styleirl_warnings(styleirl_motion_cli_tests)
 catch_discover_tests(styleirl_motion_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS cli
                      SKIP_REGULAR_EXPRESSION "SKIPPED: the real motion-capture data")
+# The studio's import in a helper process (app/import_helper), through the styleirl binary.
+add_executable(styleirl_import_helper_tests cli/import_helper_test.cpp)
+target_link_libraries(styleirl_import_helper_tests PRIVATE styleirl_import_helper styleirl_core
+                      styleirl_catch_main)
+target_compile_definitions(styleirl_import_helper_tests PRIVATE
+  STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STYLEIRL_CLI_PATH="$<TARGET_FILE:styleirl>")
+add_dependencies(styleirl_import_helper_tests styleirl)
+styleirl_warnings(styleirl_import_helper_tests)
+catch_discover_tests(styleirl_import_helper_tests TEST_PREFIX "cli: " PROPERTIES LABELS cli)
 # End of motion.
 
 # Formatting: every C++ source under app/, core/, render/ and tests/ matches .clang-format.

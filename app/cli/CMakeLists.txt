@@ -29,6 +29,7 @@ target_sources(styleirl_cli PRIVATE
   motion_starter_command.cpp
   motion_bench_command.cpp
   motion_play_command.cpp
+  motion_import_command.cpp
 )
 # End of motion.
 

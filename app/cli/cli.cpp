@@ -83,6 +83,11 @@ const std::vector<Command>& commands() {
        "[--mirror]",
        "clips played as one take, transitions blended and feet planted; --out writes it as BVH",
        run_motion_play},
+      {{"motion", "import"},
+       "motion import FILE --out FILE.bvh [--units U] [--up AXIS] ...",
+       "one file imported (content checked first), normalized and written as BVH; one JSON line. "
+       "The studio runs it as a helper process, so a crash in a parser ends only the helper",
+       run_motion_import},
   };
   return list;
 }
