@@ -13,18 +13,24 @@ foreach(module IN LISTS core_modules)
   target_compile_options(${module} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 
-# styleirl_fuzz_target(name corpus): tests/fuzz/<name>.cpp, seeded from corpus/<corpus>/ with
-# the dictionary <corpus>.dict, and LeakSanitizer suppressions from <corpus>.supp if there is one.
+# styleirl_fuzz_target(name corpus [libraries...]): tests/fuzz/<name>.cpp, linked with the
+# libraries given (default: styleirl_core), seeded from corpus/<corpus>/ with the dictionary
+# <corpus>.dict, and LeakSanitizer suppressions from <corpus>.supp if there is one. The four
+# campaigns share the suite's fuzz budget: 45 s each at most.
 function(styleirl_fuzz_target name corpus)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE styleirl_core)
+  set(libraries ${ARGN})
+  if(NOT libraries)
+    set(libraries styleirl_core)
+  endif()
+  target_link_libraries(${name} PRIVATE ${libraries})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   styleirl_warnings(${name})
   set(work_corpus ${CMAKE_CURRENT_BINARY_DIR}/${name}_corpus)
   file(MAKE_DIRECTORY ${work_corpus})
   add_test(NAME "fuzz: ${name}"
-           COMMAND ${name} -runs=200000 -max_total_time=60 -timeout=10 -rss_limit_mb=2048
+           COMMAND ${name} -runs=200000 -max_total_time=45 -timeout=10 -rss_limit_mb=2048
                    -dict=${CMAKE_CURRENT_SOURCE_DIR}/${corpus}.dict
                    -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}-
                    ${work_corpus} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus})
@@ -37,4 +43,5 @@ endfunction()
 
 styleirl_fuzz_target(fuzz_mdp_json mdp)
 styleirl_fuzz_target(fuzz_demos_json demos)
-styleirl_fuzz_target(fuzz_bvh bvh)
+styleirl_fuzz_target(fuzz_bvh bvh styleirl_motion_io)
+styleirl_fuzz_target(fuzz_gltf gltf styleirl_motion_io)
