@@ -1,4 +1,5 @@
 add_subdirectory(cli)
+add_subdirectory(import_helper)
 
 # The desktop studio (issue 17): Qt Widgets on render/.
 if(STYLEIRL_STUDIO)

@@ -76,6 +76,14 @@ add_test(NAME "cli: binary fails with one line on a missing file"
 set_tests_properties("cli: binary fails with one line on a missing file" PROPERTIES LABELS cli
                      PASS_REGULAR_EXPRESSION "^styleirl solve: [^\n]*/nonexistent.json[^\n]*\nexit=1\n$")
 
+# Output that cannot be written is a failure, for the binary as for the library.
+add_test(NAME "cli: binary fails when standard output cannot be written"
+         COMMAND sh -c "$0 solve --mdp $1 --weights 0,0,1 2>&1 >/dev/full; echo exit=$?; $0 motion info $2 2>&1 >&-; echo exit=$?"
+                 $<TARGET_FILE:styleirl> ${PROJECT_SOURCE_DIR}/assets/examples/gridworld.mdp.json
+                 ${PROJECT_SOURCE_DIR}/assets/motions/walk.bvh)
+set_tests_properties("cli: binary fails when standard output cannot be written" PROPERTIES LABELS cli
+                     PASS_REGULAR_EXPRESSION "^styleirl solve: writing the output failed: No space left on device\nexit=1\nstyleirl motion info: writing the output failed: Bad file descriptor\nexit=1\n$")
+
 # libFuzzer targets for the file readers (clang; see tests/fuzz/CMakeLists.txt).
 if(STYLEIRL_FUZZ)
   add_subdirectory(fuzz)
@@ -87,6 +95,7 @@ endif()
 add_executable(styleirl_motion_tests
   core/motion/io/bvh_check_test.cpp
   core/motion/io/motion_import_test.cpp
+  core/motion/io/hostile_input_test.cpp
   core/motion/io/normalize_test.cpp
   core/motion/io/real_data_test.cpp
   core/motion/base/root_motion_test.cpp
@@ -119,6 +128,15 @@ target_compile_definitions(styleirl_motion_cli_tests PRIVATE
 styleirl_warnings(styleirl_motion_cli_tests)
 catch_discover_tests(styleirl_motion_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS cli
                      SKIP_REGULAR_EXPRESSION "SKIPPED: the real motion-capture data")
+# The studio's import in a helper process (app/import_helper), through the styleirl binary.
+add_executable(styleirl_import_helper_tests cli/import_helper_test.cpp)
+target_link_libraries(styleirl_import_helper_tests PRIVATE styleirl_import_helper styleirl_core
+                      styleirl_catch_main)
+target_compile_definitions(styleirl_import_helper_tests PRIVATE
+  STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STYLEIRL_CLI_PATH="$<TARGET_FILE:styleirl>")
+add_dependencies(styleirl_import_helper_tests styleirl)
+styleirl_warnings(styleirl_import_helper_tests)
+catch_discover_tests(styleirl_import_helper_tests TEST_PREFIX "cli: " PROPERTIES LABELS cli)
 # End of motion.
 
 # Formatting: every C++ source under app/, core/, render/ and tests/ matches .clang-format.

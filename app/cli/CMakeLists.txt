@@ -2,6 +2,7 @@
 add_library(styleirl_cli STATIC
   cli.cpp
   options.cpp
+  output_checks.cpp
   json_output.cpp
   grid_world_example.cpp
   solve_command.cpp
@@ -32,6 +33,7 @@ target_sources(styleirl_cli PRIVATE
   motion_starter_command.cpp
   motion_bench_command.cpp
   motion_play_command.cpp
+  motion_import_command.cpp
 )
 # End of motion.
 

@@ -1,23 +1,13 @@
 #include <chrono>
-#include <filesystem>
-#include <system_error>
 
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/options.h"
+#include "app/cli/output_checks.h"
 #include "core/mdp/mdp_binary.h"
 #include "core/mdp/mdp_json.h"
 
 namespace styleirl::cli {
-
-namespace {
-
-bool same_file(const std::string& a, const std::string& b) {
-  std::error_code ec;
-  return std::filesystem::equivalent(a, b, ec) && !ec;
-}
-
-}  // namespace
 
 // Reads an MDP in either format (chosen by its first bytes) and writes it in the format --to
 // names (binary by default). Prints {"states", "actions", "features", "to", "read_seconds",
@@ -33,11 +23,9 @@ Status run_convert(const std::vector<std::string>& args, std::ostream& out) {
   if (!to) return Error{to.error()};
   const std::string format = to->value_or("binary");
   if (format != "binary" && format != "json") {
-    return Error{"--to must be binary or json, got '" + format + "'"};
+    return usage_error("--to must be binary or json, got '" + format + "'");
   }
-  if (same_file(*in_path, *out_path)) {
-    return Error{"--out names the input file " + *in_path + "; write to another file"};
-  }
+  if (Status s = refuse_output_onto_inputs(*out_path, {*in_path}); !s) return s;
   using Clock = std::chrono::steady_clock;
   const Clock::time_point t0 = Clock::now();
   Result<Mdp> mdp = load_mdp(*in_path);

@@ -5,6 +5,7 @@
 
 #include "app/cli/cli.h"
 #include "app/cli/learn_inputs.h"
+#include "app/cli/output_checks.h"
 #include "core/learn/make_learner.h"
 
 namespace styleirl::cli {
@@ -19,9 +20,14 @@ Status run_learn(const std::vector<std::string>& args, std::ostream& out) {
   const std::string requested = algo_name->value_or("convex");
   Result<Algorithm> algo =
       requested == "auto" ? Result<Algorithm>(Algorithm::kConvex) : parse_algorithm(requested);
-  if (!algo) return Error{"--algo: " + algo.error() + " or auto"};
+  if (!algo) return usage_error("--algo: " + algo.error() + " or auto");
   Result<std::optional<std::string>> out_path = o->single("out");
   if (!out_path) return Error{out_path.error()};
+  if (out_path->has_value()) {
+    std::vector<std::string> inputs = o->all("mdp");
+    for (const std::string& d : o->all("demos")) inputs.push_back(d);
+    if (Status s = refuse_output_onto_inputs(**out_path, inputs); !s) return s;
+  }
   Result<LearnInputs> in = read_learn_inputs(*o);
   if (!in) return Error{in.error()};
   // --algo auto picks by the feature count, and says so; an explicit convex on a feature set

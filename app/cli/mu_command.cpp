@@ -1,6 +1,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/options.h"
+#include "app/cli/output_checks.h"
 #include "app/cli/solve_options.h"
 #include "core/mdp/demonstrations_json.h"
 #include "core/mdp/mdp_binary.h"
@@ -18,15 +19,16 @@ Status run_mu(const std::vector<std::string>& args, std::ostream& out) {
   Result<std::string> mdp_path = o->required("mdp");
   if (!mdp_path) return Error{mdp_path.error()};
   if (o->has("weights") == o->has("demos")) {
-    return Error{"give exactly one of --weights (a policy's mu) and --demos (the examples' mu)"};
+    return usage_error(
+        "give exactly one of --weights (a policy's mu) and --demos (the examples' mu)");
+  }
+  if (o->has("demos") && (o->has("priority") || o->has("tie-tolerance"))) {
+    return usage_error(
+        "--priority and --tie-tolerance choose among tied optimal policies: they go with "
+        "--weights, not --demos");
   }
   Result<Mdp> mdp = load_mdp(*mdp_path);
   if (!mdp) return Error{mdp.error()};
-  if (o->has("demos") && (o->has("priority") || o->has("tie-tolerance"))) {
-    return Error{
-        "--priority and --tie-tolerance choose among tied optimal policies: they go with "
-        "--weights, not --demos"};
-  }
   Result<SolveParams> params = read_solve_params(*o, mdp->feature_names());
   if (!params) return Error{params.error()};
 
@@ -38,6 +40,7 @@ Status run_mu(const std::vector<std::string>& args, std::ostream& out) {
     if (!w) return Error{w.error()};
     Result<Solution> sol = solve(*mdp, *w, *params);
     if (!sol) return Error{"--weights: " + sol.error()};
+    if (Status s = check_values_finite(sol->values); !s) return Error{"--weights: " + s.error()};
     mu = mean_policy_feature_expectations(*mdp, sol->policy, mdp->start_states());
   } else {
     Result<std::string> path = o->required("demos");

@@ -26,7 +26,7 @@ Result<RandomMdpSpec> random_mdp_spec(const Options& o, const RandomMdpSpec& def
   Result<int64_t> quantize = o.integer("quantize", defaults.quantize, 0, 1000000);
   if (!quantize) return Error{quantize.error()};
   spec.quantize = static_cast<int>(*quantize);
-  if (Status s = spec.validate(); !s) return Error{s.error()};
+  if (Status s = spec.validate(); !s) return usage_error(s.error());
   return spec;
 }
 

@@ -3,6 +3,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
 #include "app/cli/options.h"
+#include "app/cli/output_checks.h"
 #include "app/cli/solve_options.h"
 #include "core/mdp/mdp_binary.h"
 #include "core/solve/optimal_policy.h"
@@ -21,12 +22,17 @@ Status run_solve(const std::vector<std::string>& args, std::ostream& out) {
   Result<std::optional<std::string>> out_path = o->single("out");
   if (!out_path) return Error{out_path.error()};
 
+  if (out_path->has_value()) {
+    if (Status s = refuse_output_onto_inputs(**out_path, {*mdp_path}); !s) return s;
+  }
+
   Result<Mdp> mdp = load_mdp(*mdp_path);
   if (!mdp) return Error{mdp.error()};
   Result<SolveParams> params = read_solve_params(*o, mdp->feature_names());
   if (!params) return Error{params.error()};
   Result<Solution> sol = solve(*mdp, *w, *params);
   if (!sol) return Error{"--weights: " + sol.error()};
+  if (Status s = check_values_finite(sol->values); !s) return Error{"--weights: " + s.error()};
 
   auto write = [&](std::ostream& s) {
     s << "{\"policy\": ";

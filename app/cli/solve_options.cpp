@@ -50,8 +50,12 @@ Result<SolveParams> read_solve_params(const Options& o, std::span<const std::str
       if (!f) return Error{f.error()};
       if (std::find(params.feature_priority.begin(), params.feature_priority.end(), *f) !=
           params.feature_priority.end()) {
-        return Error{"--priority lists feature " + std::to_string(*f) + " '" + features[*f] +
-                     "' twice"};
+        // The same entry twice is bad usage (the arguments show it); a name and its index
+        // only the MDP's feature names reveal.
+        std::string message =
+            "--priority lists feature " + std::to_string(*f) + " '" + features[*f] + "' twice";
+        const bool literal = ("," + text + ",").find("," + entry + ",") < from;
+        return literal ? usage_error(message) : Error{message};
       }
       params.feature_priority.push_back(*f);
       if (comma == std::string::npos) break;
@@ -61,7 +65,7 @@ Result<SolveParams> read_solve_params(const Options& o, std::span<const std::str
   Result<double> tol = o.real("tie-tolerance", params.tie_tolerance);
   if (!tol) return Error{tol.error()};
   if (!(*tol >= 0.0 && *tol < 1.0)) {
-    return Error{"--tie-tolerance must be in [0, 1) (a relative tolerance; default 1e-9)"};
+    return usage_error("--tie-tolerance must be in [0, 1) (a relative tolerance; default 1e-9)");
   }
   params.tie_tolerance = *tol;
   return params;

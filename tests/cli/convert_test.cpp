@@ -83,7 +83,7 @@ TEST_CASE("convert refuses to overwrite its input and names a bad --to", "[cli][
         "styleirl convert: --out names the input file " + copy + "; write to another file\n");
   CHECK(styleirl::testing::read_file(copy) == styleirl::testing::read_file(kMdp));
   Run to = run({"convert", "--mdp", copy, "--out", dir.file("x"), "--to", "xml"});
-  CHECK(to.code == 1);
+  CHECK(to.code == 2);
   CHECK(to.err == "styleirl convert: --to must be binary or json, got 'xml'\n");
   Run bad =
       run({"convert", "--mdp", dir.write("bad.mdpb", "\x89SIRLMDP short"), "--out", dir.file("y")});
