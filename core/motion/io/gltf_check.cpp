@@ -236,6 +236,38 @@ class GltfChecker {
       } else if (Status s = fits(at, *view, *offset, *count, *element); !s) {
         return s;
       }
+      if (Status s = sparse(a, at, *count, *element); !s) return s;
+    }
+    return {};
+  }
+
+  // A sparse accessor's indices and values must fit in their views.
+  Status sparse(const json& a, const std::string& at, uint64_t count, uint64_t element) {
+    const auto sp = a.find("sparse");
+    if (sp == a.end()) return {};
+    if (!sp->is_object()) return Error{at + "'s sparse is not an object"};
+    Result<uint64_t> n = size_value(*sp, "count", 0, at + "'s sparse");
+    if (!n) return Error{n.error()};
+    if (*n > count) return Error{at + "'s sparse count is more than its count"};
+    for (const char* part : {"indices", "values"}) {
+      const auto it = sp->find(part);
+      if (it == sp->end() || !it->is_object()) {
+        return Error{at + "'s sparse " + part + " is missing"};
+      }
+      const std::string where = at + "'s sparse " + part;
+      Result<uint64_t> view = size_value(*it, "bufferView", kNone, where);
+      Result<uint64_t> offset = size_value(*it, "byteOffset", 0, where);
+      if (!view) return Error{view.error()};
+      if (!offset) return Error{offset.error()};
+      uint64_t size = element;
+      if (part[0] == 'i') {
+        const auto c = it->find("componentType");
+        const int64_t type = c != it->end() && c->is_number_integer() ? c->get<int64_t>() : 0;
+        size = type == 5121 ? 1 : type == 5123 ? 2 : type == 5125 ? 4 : 0;
+        if (size == 0) return Error{where + " has no known componentType"};
+      }
+      if (*view == kNone) return Error{where + " names no bufferView"};
+      if (Status s = fits(where, *view, *offset, *n, size); !s) return s;
     }
     return {};
   }

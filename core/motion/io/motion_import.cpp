@@ -470,6 +470,7 @@ Result<Motion> import_motion(const std::string& path, const ImportOptions& optio
       // From the bytes checked, with the reader their content calls for.
       scene = importer.ReadFileFromMemory(file->bytes.data(), file->bytes.size(), 0,
                                           motion_format_hint(file->format));
+      std::string().swap(file->bytes);  // Assimp holds what it needs
     }
   } catch (const std::bad_alloc&) {
     throw;

@@ -192,6 +192,12 @@ TEST_CASE("glTF JSON: nesting, URIs and declared lengths are checked first", "[m
   text.replace(text.find(R"("bufferView": 1, )"), 16, R"("count": 100000000000, )");
   text.replace(text.find(R"("count": 4, "type": "VEC4")"), 11, "");
   fails_with(dir.write("zeros.gltf", text), "accessors without a bufferView to more than 64 MiB");
+  text = gltf_with_keys({0, 1, 2, 3});
+  text.replace(text.find(R"("count": 4, "type": "VEC4")"), 26,
+               R"("count": 4, "type": "VEC4", "sparse": {"count": 3, "indices": {"bufferView": 0,
+               "componentType": 5125}, "values": {"bufferView": 0, "byteOffset": 8}})");
+  fails_with(dir.write("sparse.gltf", text),
+             "accessor 1's sparse values needs 56 bytes of bufferView 0, which has 16");
 }
 
 TEST_CASE("GLB: the header's and chunks' lengths are checked against the file's size",
