@@ -85,8 +85,8 @@ const std::vector<Command>& commands() {
        run_motion_play},
       {{"motion", "import"},
        "motion import FILE --out FILE.bvh [--units U] [--up AXIS] ...",
-       "one file imported (content checked first), normalized and written as BVH; one JSON line. "
-       "The studio runs it as a helper process, so a crash in a parser ends only the helper",
+       "one file imported (content checked first), normalized, written as BVH: the studio's "
+       "helper process",
        run_motion_import},
   };
   return list;
@@ -142,7 +142,8 @@ void print_help(std::ostream& out) {
   for (const Command& c : commands()) {
     out << "  styleirl " << c.usage << "\n      " << c.summary << "\n";
   }
-  out << "\n  styleirl COMMAND --help   shows a command's usage\n"
+  out << "\n  styleirl COMMAND --help   shows a command's usage (styleirl motion --help: the "
+         "motion commands)\n"
          "exit status: 0 success; 1 the command failed after reading files or computing,\n"
          "  writing its output included (one line on stderr says why); 2 bad usage, found from\n"
          "  the arguments alone: an unknown command, subcommand or option, a missing or repeated\n"
@@ -167,6 +168,17 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
       return 0;
     }
     return run_command(c, rest, out, err);
+  }
+  if (args.size() == 2 && (args[1] == "--help" || args[1] == "-h")) {
+    bool any = false;
+    for (const Command& c : commands()) {
+      if (c.words.size() == 2 && c.words[0] == args[0]) {
+        out << (any ? "" : "usage:\n") << "  styleirl " << c.usage << "\n      " << c.summary
+            << "\n";
+        any = true;
+      }
+    }
+    if (any) return 0;
   }
   if (explain_subcommand(args, err)) return 2;
   err << "styleirl: unknown command '" << args[0] << "' (see styleirl --help)\n";

@@ -191,6 +191,11 @@ TEST_CASE("--help documents every command", "[cli]") {
     CHECK_THAT(r.out, Catch::Contains(std::string("styleirl ") + word));
   }
   CHECK_THAT(r.out, Catch::Contains("2 bad usage, found from\n  the arguments alone"));
+  Run motion = run({"motion", "--help"});
+  CHECK(motion.code == 0);
+  for (const char* word : {"info", "graph", "starter", "bench", "play", "import"}) {
+    CHECK_THAT(motion.out, Catch::Contains(std::string("styleirl motion ") + word));
+  }
   Run s = run({"solve", "--help"});
   CHECK(s.code == 0);
   CHECK_THAT(s.out, Catch::Contains("--weights"));
