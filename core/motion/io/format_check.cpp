@@ -80,7 +80,7 @@ Status check_motion_content(MotionFormat format, std::string_view bytes, const s
       return {};
     }
     case MotionFormat::kGltf:
-      return check_gltf_json(bytes, name, folder, ~uint64_t{0}, bytes.size());
+      return check_gltf_json(bytes, name, folder, kNoGlbBin, bytes.size());
     case MotionFormat::kGlb:
       return check_glb(bytes, name, folder);
     case MotionFormat::kFbxBinary:

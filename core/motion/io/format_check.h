@@ -49,6 +49,9 @@ Result<MotionFormat> sniff_motion_format(std::string_view bytes, const std::stri
 Status check_motion_content(MotionFormat format, std::string_view bytes, const std::string& name,
                             const std::filesystem::path& folder);
 
+// glb_bin_bytes for glTF JSON that is not in a GLB (its buffer 0 then needs a uri).
+inline constexpr uint64_t kNoGlbBin = ~uint64_t{0};
+
 // The pieces, for the tests.
 Status check_json_depth(std::string_view text, const std::string& name, int max_depth);
 Status check_gltf_json(std::string_view json, const std::string& name,

@@ -41,6 +41,8 @@ Status check_json_depth(std::string_view text, const std::string& name, int max_
 
 namespace {
 
+constexpr uint64_t kNone = ~uint64_t{0};  // an index the JSON leaves out
+
 uint32_t read_u32(std::string_view bytes, size_t at) {
   uint32_t v = 0;
   std::memcpy(&v, bytes.data() + at, 4);  // glTF is little-endian, as every host we build for
@@ -162,7 +164,7 @@ class GltfChecker {
       uint64_t holds = 0;
       const auto uri = b.find("uri");
       if (uri == b.end()) {
-        if (i != 0 || glb_bin_ == kNoBin) return Error{at + " has no uri"};
+        if (i != 0 || glb_bin_ == kNoGlbBin) return Error{at + " has no uri"};
         holds = glb_bin_;
       } else if (!uri->is_string()) {
         return Error{at + "'s uri is not a string"};
@@ -320,12 +322,6 @@ class GltfChecker {
     return {};
   }
 
-  static constexpr uint64_t kNone = ~uint64_t{0};
-
- public:
-  static constexpr uint64_t kNoBin = ~uint64_t{0};
-
- private:
   struct View {
     uint64_t length, stride;
   };
@@ -378,7 +374,7 @@ Status check_glb(std::string_view bytes, const std::string& name, const fs::path
     return Error{name + ": the GLB's JSON chunk declares " + std::to_string(json_length) +
                  " bytes but only " + std::to_string(glb.size() - 20) + " follow"};
   }
-  uint64_t bin = GltfChecker::kNoBin;
+  uint64_t bin = kNoGlbBin;
   for (uint64_t pos = 20 + json_length; pos + 8 <= glb.size();) {
     const uint64_t chunk = read_u32(glb, pos);
     if (pos + 8 + chunk > glb.size()) {
@@ -386,7 +382,7 @@ Status check_glb(std::string_view bytes, const std::string& name, const fs::path
                    std::to_string(chunk) + " bytes but only " +
                    std::to_string(glb.size() - pos - 8) + " follow"};
     }
-    if (read_u32(glb, pos + 4) == 0x004E4942u && bin == GltfChecker::kNoBin) bin = chunk;
+    if (read_u32(glb, pos + 4) == 0x004E4942u && bin == kNoGlbBin) bin = chunk;
     pos += 8 + chunk;
   }
   return check_gltf_json(glb.substr(20, json_length), name, folder, bin, bytes.size());
