@@ -41,6 +41,8 @@ Status check_json_depth(std::string_view text, const std::string& name, int max_
 
 namespace {
 
+constexpr uint64_t kNone = ~uint64_t{0};  // an index the JSON leaves out
+
 uint32_t read_u32(std::string_view bytes, size_t at) {
   uint32_t v = 0;
   std::memcpy(&v, bytes.data() + at, 4);  // glTF is little-endian, as every host we build for
@@ -162,7 +164,7 @@ class GltfChecker {
       uint64_t holds = 0;
       const auto uri = b.find("uri");
       if (uri == b.end()) {
-        if (i != 0 || glb_bin_ == kNoBin) return Error{at + " has no uri"};
+        if (i != 0 || glb_bin_ == kNoGlbBin) return Error{at + " has no uri"};
         holds = glb_bin_;
       } else if (!uri->is_string()) {
         return Error{at + "'s uri is not a string"};
@@ -236,6 +238,38 @@ class GltfChecker {
       } else if (Status s = fits(at, *view, *offset, *count, *element); !s) {
         return s;
       }
+      if (Status s = sparse(a, at, *count, *element); !s) return s;
+    }
+    return {};
+  }
+
+  // A sparse accessor's indices and values must fit in their views.
+  Status sparse(const json& a, const std::string& at, uint64_t count, uint64_t element) {
+    const auto sp = a.find("sparse");
+    if (sp == a.end()) return {};
+    if (!sp->is_object()) return Error{at + "'s sparse is not an object"};
+    Result<uint64_t> n = size_value(*sp, "count", 0, at + "'s sparse");
+    if (!n) return Error{n.error()};
+    if (*n > count) return Error{at + "'s sparse count is more than its count"};
+    for (const char* part : {"indices", "values"}) {
+      const auto it = sp->find(part);
+      if (it == sp->end() || !it->is_object()) {
+        return Error{at + "'s sparse " + part + " is missing"};
+      }
+      const std::string where = at + "'s sparse " + part;
+      Result<uint64_t> view = size_value(*it, "bufferView", kNone, where);
+      Result<uint64_t> offset = size_value(*it, "byteOffset", 0, where);
+      if (!view) return Error{view.error()};
+      if (!offset) return Error{offset.error()};
+      uint64_t size = element;
+      if (part[0] == 'i') {
+        const auto c = it->find("componentType");
+        const int64_t type = c != it->end() && c->is_number_integer() ? c->get<int64_t>() : 0;
+        size = type == 5121 ? 1 : type == 5123 ? 2 : type == 5125 ? 4 : 0;
+        if (size == 0) return Error{where + " has no known componentType"};
+      }
+      if (*view == kNone) return Error{where + " names no bufferView"};
+      if (Status s = fits(where, *view, *offset, *n, size); !s) return s;
     }
     return {};
   }
@@ -288,12 +322,6 @@ class GltfChecker {
     return {};
   }
 
-  static constexpr uint64_t kNone = ~uint64_t{0};
-
- public:
-  static constexpr uint64_t kNoBin = ~uint64_t{0};
-
- private:
   struct View {
     uint64_t length, stride;
   };
@@ -346,7 +374,7 @@ Status check_glb(std::string_view bytes, const std::string& name, const fs::path
     return Error{name + ": the GLB's JSON chunk declares " + std::to_string(json_length) +
                  " bytes but only " + std::to_string(glb.size() - 20) + " follow"};
   }
-  uint64_t bin = GltfChecker::kNoBin;
+  uint64_t bin = kNoGlbBin;
   for (uint64_t pos = 20 + json_length; pos + 8 <= glb.size();) {
     const uint64_t chunk = read_u32(glb, pos);
     if (pos + 8 + chunk > glb.size()) {
@@ -354,7 +382,7 @@ Status check_glb(std::string_view bytes, const std::string& name, const fs::path
                    std::to_string(chunk) + " bytes but only " +
                    std::to_string(glb.size() - pos - 8) + " follow"};
     }
-    if (read_u32(glb, pos + 4) == 0x004E4942u && bin == GltfChecker::kNoBin) bin = chunk;
+    if (read_u32(glb, pos + 4) == 0x004E4942u && bin == kNoGlbBin) bin = chunk;
     pos += 8 + chunk;
   }
   return check_gltf_json(glb.substr(20, json_length), name, folder, bin, bytes.size());
