@@ -147,6 +147,14 @@ add_test(NAME "style: sources match .clang-format"
 set_tests_properties("style: sources match .clang-format" PROPERTIES LABELS style
                      PASS_REGULAR_EXPRESSION "^format check: [0-9]+ files match")
 
+# clang-tidy on the sources listed in tests/style/tidy_files.txt.
+find_program(STYLEIRL_CLANG_TIDY NAMES clang-tidy clang-tidy-14)
+add_test(NAME "style: clang-tidy finds nothing in the listed sources"
+         COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/style/tidy_check.sh" "${PROJECT_SOURCE_DIR}"
+                 "${PROJECT_BINARY_DIR}" "${STYLEIRL_CLANG_TIDY}")
+set_tests_properties("style: clang-tidy finds nothing in the listed sources" PROPERTIES
+                     LABELS style PASS_REGULAR_EXPRESSION "^tidy check: [0-9]+ files clean")
+
 # Layers: no core module includes a module its target does not link; core/ has no Qt or GL.
 add_test(NAME "style: includes keep the layers"
          COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/style/layering_check.sh" "${PROJECT_SOURCE_DIR}")
