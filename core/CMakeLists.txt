@@ -5,6 +5,7 @@
 #   util <- mdp <- solve <- learn
 #   util <- motion_base <- motion_io <- motion_graph
 #           motion_base <- motion_playback;  motion_io <- motion_generator
+#   motion_graph, motion_playback, solve <- scenario
 #
 # tests/style/layering_check.sh fails the test suite when a source includes a header of a module
 # its target does not link. styleirl_core is the whole of core, for the programs and tests.
@@ -78,6 +79,14 @@ add_library(styleirl_motion INTERFACE)
 target_link_libraries(styleirl_motion INTERFACE styleirl_motion_base styleirl_motion_io
                       styleirl_motion_graph styleirl_motion_playback styleirl_motion_generator)
 
+# Scenarios (Lee & Popovic 2010, Section 5): environments -> builders -> ScenarioMdp.
+styleirl_core_module(styleirl_scenario
+  SOURCES scenario/environment.cpp scenario/environment_json.cpp scenario/clip_library.cpp
+          scenario/scenario_mdp.cpp scenario/build_scenario.cpp scenario/explore.cpp
+          scenario/map_space.cpp scenario/navigation_space.cpp scenario/examples.cpp
+  DEPS styleirl_solve styleirl_motion_graph styleirl_motion_playback
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+
 add_library(styleirl_core INTERFACE)
 target_link_libraries(styleirl_core INTERFACE styleirl_util styleirl_mdp styleirl_solve
-                      styleirl_learn styleirl_motion)
+                      styleirl_learn styleirl_motion styleirl_scenario)

@@ -39,3 +39,12 @@ target_sources(styleirl_cli PRIVATE
   bench_learn_command.cpp
 )
 # End of learners.
+
+# Scenarios: the `scenario` commands.
+target_sources(styleirl_cli PRIVATE
+  scenario_options.cpp
+  scenario_command.cpp
+  scenario_play_command.cpp
+)
+target_link_libraries(styleirl_cli PRIVATE nlohmann_json::nlohmann_json)
+# End of scenarios.

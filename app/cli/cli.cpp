@@ -79,6 +79,21 @@ const std::vector<Command>& commands() {
        "[--mirror]",
        "clips played as one take, transitions blended and feet planted; --out writes it as BVH",
        run_motion_play},
+      // Scenarios.
+      {{"scenario", "list"},
+       "scenario list [--assets DIR]",
+       "one JSON line per shipped environment: {\"scenario\", \"environment\", \"file\"}",
+       run_scenario_list},
+      {{"scenario", "build"},
+       "scenario build --environment FILE [--motions DIR...] [--out mdp.json]",
+       "build a scenario's MDP: {\"states\", \"states_bound\", \"actions\", \"features\", "
+       "\"seconds\", ...}; --out writes it as styleirl-mdp/1",
+       run_scenario_build},
+      {{"scenario", "play"},
+       "scenario play --environment FILE (--weights W1,... | --style-file FILE) [--start I] "
+       "[--steps N] [--motions DIR...] --out take.bvh",
+       "roll the style's controller out and write the motion as BVH, the path as JSON",
+       run_scenario_play},
   };
   return list;
 }

@@ -30,4 +30,9 @@ Status run_learn(const std::vector<std::string>& args, std::ostream& out);
 Status run_compare(const std::vector<std::string>& args, std::ostream& out);
 Status run_bench_learn(const std::vector<std::string>& args, std::ostream& out);
 
+// Scenarios: scenario_command.cpp, scenario_play_command.cpp.
+Status run_scenario_list(const std::vector<std::string>& args, std::ostream& out);
+Status run_scenario_build(const std::vector<std::string>& args, std::ostream& out);
+Status run_scenario_play(const std::vector<std::string>& args, std::ostream& out);
+
 }  // namespace styleirl::cli

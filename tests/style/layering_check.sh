@@ -23,6 +23,7 @@ allowed() {
     motion/graph) echo "motion/graph motion/io motion/base util" ;;
     motion/playback) echo "motion/playback motion/base util" ;;
     motion/generator) echo "motion/generator motion/io motion/base util" ;;
+    scenario) echo "scenario motion/graph motion/playback motion/io motion/base solve mdp util" ;;
     *) echo "" ;;
   esac
 }
