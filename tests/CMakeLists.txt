@@ -108,6 +108,19 @@ catch_discover_tests(styleirl_motion_cli_tests TEST_PREFIX "cli: " PROPERTIES LA
                      SKIP_REGULAR_EXPRESSION "SKIPPED: the real motion-capture data")
 # End of motion.
 
+# Scenarios: styleirl_scenario_tests, everything under tests/core/scenario, labelled "core".
+add_executable(styleirl_scenario_tests
+  core/scenario/conformance_test.cpp
+  core/scenario/environment_json_test.cpp
+  core/scenario/map_builder_test.cpp
+  core/scenario/examples_test.cpp
+)
+target_link_libraries(styleirl_scenario_tests PRIVATE styleirl_core styleirl_catch_main)
+target_compile_definitions(styleirl_scenario_tests PRIVATE STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+styleirl_warnings(styleirl_scenario_tests)
+catch_discover_tests(styleirl_scenario_tests TEST_PREFIX "core: " PROPERTIES LABELS core)
+# End of scenarios.
+
 # Formatting: every C++ source under app/, core/, render/ and tests/ matches .clang-format.
 find_program(STYLEIRL_CLANG_FORMAT NAMES clang-format clang-format-14)
 add_test(NAME "style: sources match .clang-format"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <set>
 
 #include "core/scenario/scenario_space.h"
@@ -161,10 +162,18 @@ Result<std::shared_ptr<const ScenarioMdp>> build_scenario(
   report.clips_used = static_cast<int>(clips->size());
   Result<std::vector<int>> starts = start_clips(env, *library, *clips);
   if (!starts) return Error{env.name + ": " + starts.error()};
-  Result<SpaceSetup> setup =
-      env.kind == ScenarioKind::kMap
-          ? make_map_space(env, *library, *clips, *starts, options.warp)
-          : make_navigation_space(env, *library, *clips, *starts, options.warp);
+  WarpBounds bounds = options.warp;
+  if (options.widen_to_grid) {
+    const int slots =
+        env.kind == ScenarioKind::kMap ? env.grid.heading_slots : env.grid.direction_slots;
+    bounds.rotation_rad = std::max(bounds.rotation_rad, M_PI / slots + 1e-9);
+    if (env.kind == ScenarioKind::kMap) {
+      bounds.translation_m = std::max(bounds.translation_m, env.grid.cell_m * M_SQRT1_2 + 1e-9);
+    }
+  }
+  Result<SpaceSetup> setup = env.kind == ScenarioKind::kMap
+                                 ? make_map_space(env, *library, *clips, *starts, bounds)
+                                 : make_navigation_space(env, *library, *clips, *starts, bounds);
   if (!setup) return Error{env.name + ": " + setup.error()};
   report.landings_dropped = setup->landings_dropped;
   report.states_bound = static_cast<int64_t>(setup->space->bound());

@@ -26,6 +26,11 @@ namespace styleirl {
 
 struct BuildOptions {
   WarpBounds warp;
+  // Widen warp's rotation bound to half a heading slot and its translation bound to half a
+  // cell's diagonal where they are smaller, so every clip keeps an in-bounds landing at every
+  // heading (with 8 slots a clip may need up to +-22.5 degrees). false: the bounds as given,
+  // and what they cannot land is dropped and counted.
+  bool widen_to_grid = true;
   // Checked between phases and every few thousand states; a set flag ends the build with the
   // error "cancelled".
   const std::atomic<bool>* cancel = nullptr;

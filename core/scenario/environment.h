@@ -46,6 +46,7 @@ struct StartPose {
   std::string clip;
   double x = 0, z = 0, heading_deg = 0;
   double direction_deg = 0;
+  friend bool operator==(const StartPose&, const StartPose&) = default;
 };
 
 // Which clips of the motion library the MDP uses: a clip is in when its take (file stem) is

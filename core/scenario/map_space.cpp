@@ -223,13 +223,14 @@ bool MapSpace::edge_clear(int ix, int iz, const MapLanding& l, uint8_t& flags,
       ++d.blocked;
       return false;
     }
-    if (field_.at(field_.low, q) < r) {
+    const float low = field_.at(field_.low, q);
+    if (low < r) {
       const bool airborne = i > n * 0.15 && i < n * 0.85;
       if (!jump || !airborne) {
         ++d.blocked;
         return false;
       }
-      flags |= kJumpOver;
+      if (low <= kRasterM) flags |= kJumpOver;  // over the obstacle, not only near it
     }
   }
   return true;

@@ -1,0 +1,56 @@
+#pragma once
+// Shared by the scenario tests: the bundled starter library (loaded once per process) and
+// small environments that build in well under a second.
+
+#include <memory>
+#include <string>
+
+#include "core/scenario/build_scenario.h"
+#include "core/scenario/clip_library.h"
+#include "core/scenario/environment.h"
+
+namespace styleirl::testing {
+
+inline std::shared_ptr<const ClipLibrary> starter_clips() {
+  static const std::shared_ptr<const ClipLibrary> lib = [] {
+    Result<ClipLibrary> l =
+        ClipLibrary::load({std::string(STYLEIRL_SOURCE_DIR) + "/assets/motions"});
+    return l ? std::make_shared<const ClipLibrary>(std::move(*l)) : nullptr;
+  }();
+  return lib;
+}
+
+inline ClipSelection map_clips() {
+  return {.takes = {"stand_idle", "walk_start", "walk", "walk_stop", "walk_turn_left_45",
+                    "walk_turn_right_45", "jump_over_obstacle", "sidestep_left", "sidestep_right"},
+          .tags = {},
+          .exclude_tags = {}};
+}
+
+// A 3.2 m square: a low crate across the middle, a tall pillar, the goal at the far side.
+inline Environment small_map() {
+  Environment env;
+  env.name = "small_map";
+  env.kind = ScenarioKind::kMap;
+  env.size_x = 3.2;
+  env.size_z = 3.2;
+  env.obstacles = {{"crate", 0.8, 1.5, 2.4, 1.7, 0.4}, {"pillar", 2.6, 0.4, 3.0, 0.8, 2.0}};
+  env.goal = Region{1.2, 2.6, 2.0, 3.2};
+  env.starts = {{"stand_idle:0", 1.6, 0.5, 0, 0}, {"stand_idle:0", 0.5, 0.5, 45, 0}};
+  env.clips = map_clips();
+  return env;
+}
+
+inline Environment small_navigation() {
+  Environment env;
+  env.name = "small_navigation";
+  env.kind = ScenarioKind::kNavigation;
+  env.gamma = 0.9;
+  env.clips.takes = {
+      "stand_idle",         "walk_start",    "walk",      "walk_stop", "walk_turn_left_45",
+      "walk_turn_right_45", "walk_backward", "run_start", "run",       "run_stop"};
+  env.starts = {{"stand_idle:0", 0, 0, 0, 0}, {"stand_idle:0", 0, 0, 0, 180}};
+  return env;
+}
+
+}  // namespace styleirl::testing
