@@ -12,7 +12,7 @@ namespace styleirl {
 namespace {
 
 constexpr uint8_t kJumpOver = 1;
-constexpr double kRasterM = 0.05;  // distance-field resolution
+constexpr int kRasterPerCell = 4;  // distance-field points per cell side
 constexpr double kNearSoftnessM = 0.1;
 constexpr double kFaceRadiusM = 1.5;
 
@@ -28,16 +28,18 @@ struct MapLanding {
   int clip = 0;  // scenario index
   int dix = 0, diz = 0, dh = 0;
   std::vector<Eigen::Vector2d> samples;  // world, from the start cell's centre, warped
+  std::vector<Eigen::Vector2i> raster;   // the samples in distance-field points, rounded
 };
 
-// Distance from a raster point to the nearest tall and low obstacle.
+// Distance from each point of a raster (spacing cell / kRasterPerCell, point (0, 0) at the
+// map's corner, so cell centres are points) to the nearest tall and the nearest low obstacle.
 struct DistanceField {
-  int w = 0, h = 0;
+  int w = 0, h = 0;  // points; the map is [0, w - 1] x [0, h - 1]
+  double spacing = 0.05;
   std::vector<float> tall, low;
-  float at(const std::vector<float>& f, const Eigen::Vector2d& p) const {
-    const int i = std::clamp(static_cast<int>(std::lround(p.x() / kRasterM)), 0, w - 1);
-    const int j = std::clamp(static_cast<int>(std::lround(p.y() / kRasterM)), 0, h - 1);
-    return f[static_cast<size_t>(j) * w + i];
+  size_t at(const Eigen::Vector2i& p) const { return static_cast<size_t>(p.y()) * w + p.x(); }
+  bool inside(const Eigen::Vector2i& p) const {
+    return p.x() >= 0 && p.y() >= 0 && p.x() < w && p.y() < h;
   }
 };
 
@@ -102,14 +104,15 @@ void MapSpace::make_successors() {
 }
 
 void MapSpace::make_field() {
-  field_.w = static_cast<int>(std::ceil(env_.size_x / kRasterM)) + 1;
-  field_.h = static_cast<int>(std::ceil(env_.size_z / kRasterM)) + 1;
+  field_.spacing = env_.grid.cell_m / kRasterPerCell;
+  field_.w = static_cast<int>(std::floor(env_.size_x / field_.spacing + 1e-9)) + 1;
+  field_.h = static_cast<int>(std::floor(env_.size_z / field_.spacing + 1e-9)) + 1;
   const size_t n = static_cast<size_t>(field_.w) * field_.h;
   field_.tall.assign(n, 1e9f);
   field_.low.assign(n, 1e9f);
   for (int j = 0; j < field_.h; ++j) {
     for (int i = 0; i < field_.w; ++i) {
-      const Eigen::Vector2d p(i * kRasterM, j * kRasterM);
+      const Eigen::Vector2d p(i * field_.spacing, j * field_.spacing);
       for (const Obstacle& o : env_.obstacles) {
         const float d = static_cast<float>(box_distance(p, o, nullptr));
         std::vector<float>& f = o.height_m <= env_.jump_clearance_m ? field_.low : field_.tall;
@@ -183,7 +186,7 @@ int64_t MapSpace::make_landings(const WarpBounds& bounds) {
             const double cost = w->delta.norm() + std::abs(w->dtheta);
             if (cost >= best_cost) continue;
             best_cost = cost;
-            best = MapLanding{static_cast<int>(k), cx, cz, static_cast<int>(dh), {}};
+            best = MapLanding{static_cast<int>(k), cx, cz, static_cast<int>(dh), {}, {}};
             best_target = target;
             best_warp = *w;
           }
@@ -198,6 +201,9 @@ int64_t MapSpace::make_landings(const WarpBounds& bounds) {
         const double s = smoothstep(n > 1 ? static_cast<double>(i) / (n - 1) : 1.0);
         const Eigen::Vector2d p = rotate_ground(clip.path[i], theta);
         best.samples.push_back(rotate_ground(p, s * best_warp.dtheta) + s * best_warp.delta);
+        const Eigen::Vector2d r = best.samples.back() / field_.spacing;
+        best.raster.emplace_back(static_cast<int>(std::lround(r.x())),
+                                 static_cast<int>(std::lround(r.y())));
       }
       landing_of_[k * slots_ + h] = static_cast<int32_t>(landings_.size());
       landings_.push_back(std::move(best));
@@ -209,28 +215,30 @@ int64_t MapSpace::make_landings(const WarpBounds& bounds) {
 
 bool MapSpace::edge_clear(int ix, int iz, const MapLanding& l, uint8_t& flags,
                           DropCounts& d) const {
-  const Eigen::Vector2d c = centre(ix, iz);
-  const double r = env_.character_radius_m;
+  const Eigen::Vector2i c(ix * kRasterPerCell + kRasterPerCell / 2,
+                          iz * kRasterPerCell + kRasterPerCell / 2);
+  const float r = static_cast<float>(env_.character_radius_m);
   const bool jump = lib_.clip(clips_[l.clip]).tags.jump;
-  const int n = static_cast<int>(l.samples.size());
+  const int n = static_cast<int>(l.raster.size());
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector2d q = c + l.samples[i];
-    if (q.x() < 0 || q.y() < 0 || q.x() > env_.size_x || q.y() > env_.size_z) {
+    const Eigen::Vector2i q = c + l.raster[i];
+    if (!field_.inside(q)) {
       ++d.off_map;
       return false;
     }
-    if (field_.at(field_.tall, q) < r) {
+    const size_t at = field_.at(q);
+    if (field_.tall[at] < r) {
       ++d.blocked;
       return false;
     }
-    const float low = field_.at(field_.low, q);
+    const float low = field_.low[at];
     if (low < r) {
       const bool airborne = i > n * 0.15 && i < n * 0.85;
       if (!jump || !airborne) {
         ++d.blocked;
         return false;
       }
-      if (low <= kRasterM) flags |= kJumpOver;  // over the obstacle, not only near it
+      if (low <= field_.spacing) flags |= kJumpOver;  // over the obstacle, not only near it
     }
   }
   return true;
