@@ -119,6 +119,13 @@ target_link_libraries(styleirl_scenario_tests PRIVATE styleirl_core styleirl_cat
 target_compile_definitions(styleirl_scenario_tests PRIVATE STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 styleirl_warnings(styleirl_scenario_tests)
 catch_discover_tests(styleirl_scenario_tests TEST_PREFIX "core: " PROPERTIES LABELS core)
+# The `scenario` commands, run in-process.
+add_executable(styleirl_scenario_cli_tests cli/scenario_cli_test.cpp)
+target_link_libraries(styleirl_scenario_cli_tests PRIVATE styleirl_cli styleirl_catch_main
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(styleirl_scenario_cli_tests PRIVATE STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+styleirl_warnings(styleirl_scenario_cli_tests)
+catch_discover_tests(styleirl_scenario_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS cli)
 # End of scenarios.
 
 # Formatting: every C++ source under app/, core/, render/ and tests/ matches .clang-format.

@@ -1,0 +1,140 @@
+// The `scenario` commands, run in-process: list the shipped environments, build one (small, to
+// stay quick) and play a controller on it into a BVH file; and their errors.
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/cli/cli.h"
+#include "core/mdp/mdp_json.h"
+#include "core/motion/graph/motion_library.h"
+#include "core/scenario/environment_json.h"
+#include "tests/core/mdp/temp_dir.h"
+#include "tests/core/scenario/scenario_test_util.h"
+
+using nlohmann::json;
+using namespace styleirl;
+
+namespace {
+
+struct Run {
+  int code;
+  std::string out, err;
+};
+
+Run run(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = cli::run(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::vector<json> lines(const std::string& text) {
+  std::vector<json> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(json::parse(line));
+  return out;
+}
+
+const std::string kAssets = std::string(STYLEIRL_SOURCE_DIR) + "/assets";
+
+TEST_CASE("scenario list: one line per shipped environment, each one loads", "[scenario]") {
+  const Run r = run({"scenario", "list"});
+  REQUIRE(r.code == 0);
+  const std::vector<json> envs = lines(r.out);
+  REQUIRE(envs.size() >= 10);
+  int maps = 0, navigation = 0;
+  for (const json& e : envs) {
+    const std::string file = e["file"];
+    REQUIRE(std::filesystem::path(file).stem().string() == e["environment"].get<std::string>());
+    std::vector<std::string> warnings;
+    REQUIRE(load_environment(file, &warnings).ok());
+    CHECK(warnings.empty());
+    maps += e["scenario"] == "map";
+    navigation += e["scenario"] == "navigation";
+  }
+  CHECK(maps == 9);
+  CHECK(navigation == 1);
+}
+
+TEST_CASE("scenario build: sizes, features and the MDP file", "[scenario]") {
+  testing::TempDir dir;
+  const std::string env = dir.file("small_map.json");
+  REQUIRE(save_environment(testing::small_map(), env).ok());
+  const Run r = run({"scenario", "build", "--environment", env, "--out", dir.file("mdp.json")});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["scenario"] == "map");
+  CHECK(j["environment"] == "small_map");
+  CHECK(j["states_bound"] == 18 * 16 * 16 * 16 + 1);
+  CHECK(j["states"].get<int64_t>() > 1000);
+  CHECK(j["states"].get<int64_t>() < j["states_bound"].get<int64_t>());
+  CHECK(j["features"].size() == 8);
+  CHECK(j["features"][7] == "face_obstacle");
+  CHECK(j["actions_dropped"]["blocked"].get<int64_t>() > 0);
+  Result<Mdp> mdp = load_mdp_json(dir.file("mdp.json"));
+  REQUIRE(mdp.ok());
+  CHECK(mdp->num_states() == j["states"].get<int64_t>());
+  CHECK(mdp->num_edges() == j["actions"].get<int64_t>());
+}
+
+TEST_CASE("scenario build: the navigation environment as shipped", "[scenario]") {
+  const Run r =
+      run({"scenario", "build", "--environment", kAssets + "/environments/navigation.json"});
+  REQUIRE(r.code == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["states"] == j["states_bound"]);  // clip x 60 directions, all reachable
+  CHECK(j["states"].get<int>() % 60 == 0);
+  CHECK(j["features"].size() == 10);
+}
+
+TEST_CASE("scenario play: a goal-seeking controller reaches the goal, as BVH", "[scenario]") {
+  testing::TempDir dir;
+  const std::string env = dir.file("small_map.json");
+  REQUIRE(save_environment(testing::small_map(), env).ok());
+  const std::string style = dir.write(
+      "goal.json",
+      R"({"features": ["moving_s", "in_goal", "jump_over", "sidestep", "jump", "near_0.5m",
+                       "near_1m", "face_obstacle"], "weights": [-1, 20, 0, 0, 0, -1, -0.2, 0]})");
+  const Run r = run({"scenario", "play", "--environment", env, "--style-file", style, "--steps",
+                     "40", "--out", dir.file("take.bvh")});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["goal_reached"] == true);
+  CHECK(j["steps"].get<int>() == static_cast<int>(j["clips"].size()));
+  CHECK(j["drift_m"].get<double>() < 0.1);
+  const json last = j["path"].back();
+  CHECK(last[1].get<double>() > 2.6);  // inside the goal's z range
+  Result<Motion> take = load_motion(dir.file("take.bvh"));
+  REQUIRE(take.ok());
+  CHECK(take->num_frames == j["frames"].get<int>());
+}
+
+TEST_CASE("scenario commands: errors are one line naming the problem", "[scenario]") {
+  testing::TempDir dir;
+  Run r = run({"scenario", "build", "--environment", dir.file("none.json")});
+  CHECK(r.code == 1);
+  CHECK(r.err ==
+        "styleirl scenario build: " + dir.file("none.json") + ": cannot open for reading\n");
+  const std::string env = dir.file("small_map.json");
+  REQUIRE(save_environment(testing::small_map(), env).ok());
+  r = run(
+      {"scenario", "play", "--environment", env, "--weights", "1,2", "--out", dir.file("t.bvh")});
+  CHECK(r.code == 1);
+  CHECK(r.err.find("the style has 2 weights, the scenario 8 features") != std::string::npos);
+  r = run({"scenario", "build", "--environment", env, "--motions", dir.file("nowhere")});
+  CHECK(r.code == 1);
+  CHECK(r.err.find("--motions: ") != std::string::npos);
+  const std::string bad = dir.write(
+      "bad.json", R"({"format": "styleirl-environment/1", "scenario": "map", "size_m": [2, 2],
+    "goal": {"min": [0, 0], "max": [1, 1]}, "obstacles": [{"min": [0.5, 0.5], "max": [1.5, 1.5]}],
+    "starts": [{"x": 1.8, "z": 1.8}]})");
+  r = run({"scenario", "build", "--environment", bad});
+  CHECK(r.code == 1);
+  CHECK(r.err == "styleirl scenario build: " + bad + ": the goal overlaps obstacle 'obstacle 0'\n");
+}
+
+}  // namespace
