@@ -45,6 +45,8 @@ target_sources(styleirl_cli PRIVATE
   scenario_options.cpp
   scenario_command.cpp
   scenario_play_command.cpp
+  scenario_learn_inputs.cpp
+  scenario_examples_command.cpp
 )
 target_link_libraries(styleirl_cli PRIVATE nlohmann_json::nlohmann_json)
 # End of scenarios.

@@ -42,7 +42,7 @@ const std::vector<Command>& commands() {
        run_bench_solve},
       // Learners.
       {{"learn"},
-       "learn --mdp FILE --demos FILE [--mdp FILE --demos FILE ...] "
+       "learn (--mdp FILE --demos FILE [...] | --environment FILE... --examples FILE...) "
        "[--algo convex|projection|maxmargin] [--max-iter N] [--patience N] [--time-budget S] "
        "[--target D] [--horizon infinite|example] [--initial W1,...] [--out FILE]",
        "learn reward weights from examples: {\"algo\", \"weights\", \"mu\", \"distance\", "
@@ -94,6 +94,12 @@ const std::vector<Command>& commands() {
        "[--steps N] [--motions DIR...] --out take.bvh",
        "roll the style's controller out and write the motion as BVH, the path as JSON",
        run_scenario_play},
+      {{"scenario", "examples"},
+       "scenario examples [--out DIR] [--scenario navigation|map] [--max-iter N] [--patience N] "
+       "[--no-learn]",
+       "remake the bundled styles' examples with their scripted controllers and learn their "
+       "weights (default: assets/styles/)",
+       run_scenario_examples},
   };
   return list;
 }

@@ -7,18 +7,7 @@
 
 namespace styleirl::cli {
 
-Result<LearnInputs> read_learn_inputs(const Options& o) {
-  const std::vector<std::string> mdps = o.all("mdp");
-  const std::vector<std::string> demos = o.all("demos");
-  if (mdps.empty() || demos.empty()) {
-    return Error{"give at least one --mdp FILE --demos FILE pair"};
-  }
-  if (mdps.size() != demos.size()) {
-    return Error{
-        "--mdp and --demos come in pairs (the i-th demonstrations are in the i-th MDP), "
-        "but there are " +
-        std::to_string(mdps.size()) + " --mdp and " + std::to_string(demos.size()) + " --demos"};
-  }
+Result<LearnerSetup> read_learner_setup(const Options& o) {
   HorizonMode horizon = HorizonMode::kInfinite;
   if (Result<std::optional<std::string>> h = o.single("horizon"); !h) {
     return Error{h.error()};
@@ -53,7 +42,26 @@ Result<LearnInputs> read_learn_inputs(const Options& o) {
     options.initial_weights = *list;
   }
   if (Status s = options.stop.validate(); !s) return Error{"options: " + s.error()};
+  return LearnerSetup{horizon, std::move(options)};
+}
 
+Result<LearnInputs> read_learn_inputs(const Options& o) {
+  if (o.has("examples") || o.has("environment")) return read_scenario_learn_inputs(o);
+  const std::vector<std::string> mdps = o.all("mdp");
+  const std::vector<std::string> demos = o.all("demos");
+  if (mdps.empty() || demos.empty()) {
+    return Error{"give at least one --mdp FILE --demos FILE pair"};
+  }
+  if (mdps.size() != demos.size()) {
+    return Error{
+        "--mdp and --demos come in pairs (the i-th demonstrations are in the i-th MDP), "
+        "but there are " +
+        std::to_string(mdps.size()) + " --mdp and " + std::to_string(demos.size()) + " --demos"};
+  }
+  Result<LearnerSetup> setup = read_learner_setup(o);
+  if (!setup) return Error{setup.error()};
+  const HorizonMode horizon = setup->horizon;
+  LearnerOptions options = std::move(setup->options);
   std::vector<std::pair<std::string, std::string>> pairs;
   for (size_t i = 0; i < mdps.size(); ++i) pairs.emplace_back(mdps[i], demos[i]);
   Result<ProblemFiles> files = load_problem_files(pairs);

@@ -9,20 +9,34 @@
 #include "app/cli/options.h"
 #include "core/learn/learner.h"
 #include "core/learn/problem_files.h"
+#include "core/scenario/scenario_mdp.h"
 
 namespace styleirl::cli {
 
 // The options these read, for Options::parse.
-inline const std::set<std::string> kLearnValued = {"mdp",      "demos",       "horizon", "max-iter",
-                                                   "patience", "time-budget", "target",  "initial"};
+inline const std::set<std::string> kLearnValued = {
+    "mdp",    "demos",   "horizon",     "max-iter", "patience", "time-budget",
+    "target", "initial", "environment", "examples", "motions"};
 
 struct LearnInputs {
   std::unique_ptr<ProblemFiles> files;  // owns the MDPs the problem points into
+  std::vector<std::shared_ptr<const ScenarioMdp>> scenarios;  // or these do
   std::unique_ptr<LearningProblem> problem;
   LearnerOptions options;
 };
 
+// --mdp FILE --demos FILE pairs, or scenario examples: --environment FILE (repeatable)
+// --examples FILE (repeatable) [--motions DIR...], each example encoded in the environment it
+// names (scenario_learn_inputs.cpp).
 Result<LearnInputs> read_learn_inputs(const Options& o);
+
+// --horizon and the learner's options alone.
+struct LearnerSetup {
+  HorizonMode horizon = HorizonMode::kInfinite;
+  LearnerOptions options;
+};
+Result<LearnerSetup> read_learner_setup(const Options& o);
+Result<LearnInputs> read_scenario_learn_inputs(const Options& o);
 
 // The learner's JSON: algo, feature_names, weights, mu_expert, mu, distance, iterations,
 // best_iteration, stop, seconds (and solve/geometry), the mixture (AL methods), the hull

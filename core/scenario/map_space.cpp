@@ -233,7 +233,7 @@ bool MapSpace::edge_clear(int ix, int iz, const MapLanding& l, uint8_t& flags,
     }
     const float low = field_.low[at];
     if (low < r) {
-      const bool airborne = i > n * 0.15 && i < n * 0.85;
+      const bool airborne = i > n * 0.1 && i < n * 0.9;
       if (!jump || !airborne) {
         ++d.blocked;
         return false;

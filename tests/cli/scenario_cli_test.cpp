@@ -68,7 +68,7 @@ TEST_CASE("scenario build: sizes, features and the MDP file", "[scenario]") {
   const json j = json::parse(r.out);
   CHECK(j["scenario"] == "map");
   CHECK(j["environment"] == "small_map");
-  CHECK(j["states_bound"] == 18 * 16 * 16 * 16 + 1);
+  CHECK(j["states_bound"] == 20 * 16 * 16 * 16 + 1);
   CHECK(j["states"].get<int64_t>() > 1000);
   CHECK(j["states"].get<int64_t>() < j["states_bound"].get<int64_t>());
   CHECK(j["features"].size() == 8);

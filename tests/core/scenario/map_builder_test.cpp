@@ -60,7 +60,7 @@ TEST_CASE("map: states stand clear of obstacles, only jumps cross the low one", 
   CHECK(r.actions_dropped_blocked > 0);
   CHECK(r.actions_dropped_off_map > 0);
   CHECK(r.states_bound == int64_t{r.clips_used} * 16 * 16 * 16 + 1);
-  CHECK(r.clips_used == 18);
+  CHECK(r.clips_used == 20);
 }
 
 TEST_CASE("map: the goal is one absorbing state, entered only inside the region", "[scenario]") {

@@ -22,7 +22,8 @@ inline std::shared_ptr<const ClipLibrary> starter_clips() {
 
 inline ClipSelection map_clips() {
   return {.takes = {"stand_idle", "walk_start", "walk", "walk_stop", "walk_turn_left_45",
-                    "walk_turn_right_45", "jump_over_obstacle", "sidestep_left", "sidestep_right"},
+                    "walk_turn_right_45", "jump_over_obstacle", "sidestep_left", "sidestep_right",
+                    "watchful_walk_left"},
           .tags = {},
           .exclude_tags = {}};
 }
