@@ -138,3 +138,72 @@ TEST_CASE("scenario commands: errors are one line naming the problem", "[scenari
 }
 
 }  // namespace
+
+namespace {
+
+TEST_CASE("learn: from stored scenario examples, and refusing those that do not replay",
+          "[scenario]") {
+  const std::string nav = kAssets + "/environments/navigation.json";
+  const std::string examples = kAssets + "/styles/navigation_backward.examples.json";
+  Run r = run({"learn", "--environment", nav, "--examples", examples, "--max-iter", "8"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["examples"] == 6);
+  CHECK(j["feature_names"][0] == "toward");
+  CHECK(j["weights"].size() == 10);
+
+  testing::TempDir dir;
+  const std::string env = dir.file("small_map.json");
+  REQUIRE(save_environment(testing::small_map(), env).ok());
+  r = run({"learn", "--environment", env, "--examples", examples});
+  CHECK(r.code == 1);
+  CHECK(r.err.find("was recorded in \"navigation\", which no --environment gives") !=
+        std::string::npos);
+  const std::string broken = dir.write(
+      "broken.json",
+      R"({"format": "styleirl-scenario-examples/1", "examples": [{"name": "e", "environment": "navigation",
+          "start": {"clip": "stand_idle:0"}, "clips": ["walk:0"]}]})");
+  r = run({"learn", "--environment", nav, "--examples", broken});
+  CHECK(r.code == 1);
+  CHECK(r.err.find("example 'e', step 0: clip \"walk:0\" is not offered here: it cannot follow "
+                   "\"stand_idle:0\"") != std::string::npos);
+}
+
+// Share of backward clips and mean ground speed of a shipped style's controller from a start.
+std::pair<double, double> signature(const std::string& style, int start) {
+  testing::TempDir dir;
+  const Run r =
+      run({"scenario", "play", "--environment", kAssets + "/environments/navigation.json",
+           "--style-file", kAssets + "/styles/navigation_" + style + ".style.json", "--start",
+           std::to_string(start), "--steps", "20", "--out", dir.file("t.bvh")});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const json j = json::parse(r.out);
+  double backward = 0;
+  for (const json& c : j["clips"]) {
+    backward += c.get<std::string>().find("backward") != std::string::npos;
+  }
+  const json& path = j["path"];
+  double metres = 0;
+  for (size_t k = 1; k < path.size(); ++k) {
+    metres += std::hypot(path[k][0].get<double>() - path[k - 1][0].get<double>(),
+                         path[k][1].get<double>() - path[k - 1][1].get<double>());
+  }
+  return {backward / static_cast<double>(j["clips"].size()), metres / j["seconds"].get<double>()};
+}
+
+TEST_CASE("shipped navigation styles keep their signatures", "[scenario]") {
+  for (int start : {0, 2, 3}) {  // desired direction ahead, behind, to the right
+    INFO("start " << start);
+    const auto walk = signature("walk", start), back = signature("backward", start),
+               fast = signature("run", start);
+    CHECK(back.first > walk.first);
+    CHECK(back.first > fast.first);
+    CHECK(back.first > 0.5);
+    CHECK(fast.second > walk.second);
+    CHECK(fast.second > back.second);
+  }
+}
+
+}  // namespace
