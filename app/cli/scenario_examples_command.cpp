@@ -90,7 +90,10 @@ Status run_scenario_examples(const std::vector<std::string>& args, std::ostream&
           if (!t) return Error{t.error()};
           const std::string name = m->environment().name + " start " + std::to_string(i);
           set.examples.push_back(decode_trajectory(*m, *t, name));
-          learning.push_back({&m->mdp(), std::move(*t), name});
+          // Learn from what the stored example encodes to (with the goal's stay steps).
+          Result<Trajectory> stored = encode_example(*m, set.examples.back());
+          if (!stored) return Error{stored.error()};
+          learning.push_back({&m->mdp(), std::move(*stored), name});
         }
       }
       const std::string stem = out_dir + "/" + scenario + "_" + style;

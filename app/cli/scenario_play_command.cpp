@@ -1,8 +1,9 @@
 // `styleirl scenario play --environment FILE (--weights W1,... | --style-file FILE)
 // [--motions DIR...] [--start I] [--steps N] --out take.bvh`: solves the scenario for the
 // style's weights, rolls the controller out from start state I and writes the motion as BVH.
-// Prints one JSON line: the clips played, the path (x, z, heading per step), whether the goal
-// was reached, and how far the baked take's root ends from the MDP's pose (drift_m).
+// Prints one JSON line: the clips played, the features summed over them (undiscounted), the path
+// (x, z, heading per step), whether the goal was reached, and how far the baked take's root ends
+// from the MDP's pose (drift_m).
 
 #include <cmath>
 #include <fstream>
@@ -100,14 +101,20 @@ Status run_scenario_play(const std::vector<std::string>& args, std::ostream& out
   const WorldPose& last = poses.back();
   bool goal = false;
   std::vector<std::string> clips;
+  std::vector<double> totals(m.mdp().num_features(), 0.0);
   for (const Step& step : t.steps) {
     goal = goal || m.is_goal(step.state);
+    if (m.is_goal(step.state)) break;
+    const std::span<const float> phi = m.mdp().phi(m.mdp().first_edge(step.state) + step.action);
+    for (size_t k = 0; k < totals.size(); ++k) totals[k] += phi[k];
     const int c = m.action_clip(step.state, step.action);
     if (c >= 0) clips.push_back(m.clip(c).name);
+    goal = goal || m.is_goal(m.mdp().next(m.mdp().first_edge(step.state) + step.action));
   }
   out << "{\"environment\": " << json_string(m.environment().name) << ", \"start\": " << *start
       << ", \"steps\": " << clips.size() << ", \"goal_reached\": " << (goal ? "true" : "false")
-      << ", \"clips\": " << json_strings(clips) << ", \"path\": [";
+      << ", \"clips\": " << json_strings(clips)
+      << ", \"feature_totals\": " << json_array<double>(totals) << ", \"path\": [";
   for (size_t k = 0; k < poses.size(); ++k) {
     out << (k ? ", " : "") << "[" << json_number(poses[k].x) << ", " << json_number(poses[k].z)
         << ", " << json_number(poses[k].heading * 180 / M_PI) << "]";

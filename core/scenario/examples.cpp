@@ -37,6 +37,12 @@ Result<Trajectory> encode_example(const ScenarioMdp& mdp, const ScenarioExample&
     t.steps.push_back({s, a});
     s = mdp.mdp().next(mdp.mdp().first_edge(s) + a);
   }
+  // The goal is absorbing: an example that reaches it stays there, for as many steps as still
+  // weigh more than 1e-4 of the first (so its feature expectations count the goal, Eq. 7).
+  if (mdp.is_goal(s)) {
+    const int stay = static_cast<int>(std::ceil(std::log(1e-4) / std::log(mdp.mdp().gamma())));
+    for (int k = 0; k < stay; ++k) t.steps.push_back({s, 0});
+  }
   return t;
 }
 

@@ -39,7 +39,9 @@ struct ExampleSet {
 };
 
 // The example's steps in mdp, or why it no longer replays: "example 'E', step 3: clip
-// \"jump_forward:0\" is not offered here (...)". An example must have at least one clip.
+// \"jump_forward:0\" is not offered here (...)". An example must have at least one clip. One
+// that reaches the goal continues with the goal's stay action while gamma^t >= 1e-4 (the goal
+// is absorbing), so learning counts the time spent there.
 Result<Trajectory> encode_example(const ScenarioMdp& mdp, const ScenarioExample& example);
 
 // A trajectory through mdp (a rollout or a recording) as a storable example. Stops at the goal.

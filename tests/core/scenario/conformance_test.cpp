@@ -103,6 +103,8 @@ void check_examples(const ScenarioMdp& m) {
     REQUIRE(ex.clips.size() == t.steps.size());
     Result<Trajectory> back = encode_example(m, ex);
     REQUIRE(back.ok());
+    REQUIRE(back->steps.size() >= t.steps.size());
+    back->steps.resize(t.steps.size());  // beyond: the goal's stay steps, if it reached it
     CHECK(*back == t);
     const std::vector<WorldPose> poses = m.poses(t);
     REQUIRE(poses.size() == t.steps.size() + 1);

@@ -79,8 +79,11 @@ TEST_CASE("examples: one recorded in an MDP replays in a rebuilt one", "[scenari
   const auto rebuilt = build(testing::small_map());
   Result<Trajectory> again = encode_example(*rebuilt, ex);
   REQUIRE(again.ok());
-  REQUIRE(again->steps.size() == ex.clips.size());
-  for (size_t k = 0; k < again->steps.size(); ++k) CHECK(again->steps[k] == t.steps[k]);
+  // The clips, then the goal's stay action while gamma^t >= 1e-4.
+  REQUIRE(again->steps.size() == ex.clips.size() + 180);  // ceil(log 1e-4 / log 0.95)
+  for (size_t k = 0; k < again->steps.size(); ++k) {
+    CHECK(again->steps[k] == (k < t.steps.size() ? t.steps[k] : t.steps.back()));
+  }
 }
 
 TEST_CASE("examples: those that no longer replay are reported with the step", "[scenario]") {
