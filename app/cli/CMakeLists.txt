@@ -46,3 +46,14 @@ target_sources(styleirl_cli PRIVATE
   bench_grid_command.cpp
 )
 # End of learners.
+
+# Scenarios: the `scenario` commands.
+target_sources(styleirl_cli PRIVATE
+  scenario_options.cpp
+  scenario_command.cpp
+  scenario_play_command.cpp
+  scenario_learn_inputs.cpp
+  scenario_examples_command.cpp
+)
+target_link_libraries(styleirl_cli PRIVATE nlohmann_json::nlohmann_json)
+# End of scenarios.

@@ -57,7 +57,7 @@ const std::vector<Command>& commands() {
        run_bench_load},
       // Learners.
       {{"learn"},
-       "learn --mdp FILE --demos FILE [--mdp FILE --demos FILE ...] "
+       "learn (--mdp FILE --demos FILE [...] | --environment FILE... --examples FILE...) "
        "[--algo convex|projection|maxmargin|auto] [--max-iter N] [--patience N] [--time-budget S] "
        "[--target D] [--horizon infinite|example] [--initial W1,...] [--priority F1,...] "
        "[--tie-tolerance T] [--max-facets N] [--out FILE]",
@@ -107,6 +107,27 @@ const std::vector<Command>& commands() {
        "one file imported (content checked first), normalized, written as BVH: the studio's "
        "helper process",
        run_motion_import},
+      // Scenarios.
+      {{"scenario", "list"},
+       "scenario list [--assets DIR]",
+       "one JSON line per shipped environment: {\"scenario\", \"environment\", \"file\"}",
+       run_scenario_list},
+      {{"scenario", "build"},
+       "scenario build --environment FILE [--motions DIR...] [--out mdp.json]",
+       "build a scenario's MDP: {\"states\", \"states_bound\", \"actions\", \"features\", "
+       "\"seconds\", ...}; --out writes it as styleirl-mdp/1",
+       run_scenario_build},
+      {{"scenario", "play"},
+       "scenario play --environment FILE (--weights W1,... | --style-file FILE) [--start I] "
+       "[--steps N] [--motions DIR...] --out take.bvh",
+       "roll the style's controller out and write the motion as BVH, the path as JSON",
+       run_scenario_play},
+      {{"scenario", "examples"},
+       "scenario examples [--out DIR] [--scenario navigation|map] [--max-iter N] [--patience N] "
+       "[--no-learn]",
+       "remake the bundled styles' examples with their scripted controllers and learn their "
+       "weights (default: assets/styles/)",
+       run_scenario_examples},
   };
   return list;
 }

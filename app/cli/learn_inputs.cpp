@@ -8,18 +8,7 @@
 
 namespace styleirl::cli {
 
-Result<LearnInputs> read_learn_inputs(const Options& o) {
-  const std::vector<std::string> mdps = o.all("mdp");
-  const std::vector<std::string> demos = o.all("demos");
-  if (mdps.empty() || demos.empty()) {
-    return usage_error("give at least one --mdp FILE --demos FILE pair");
-  }
-  if (mdps.size() != demos.size()) {
-    return usage_error(
-        "--mdp and --demos come in pairs (the i-th demonstrations are in the i-th MDP), "
-        "but there are " +
-        std::to_string(mdps.size()) + " --mdp and " + std::to_string(demos.size()) + " --demos");
-  }
+Result<LearnerSetup> read_learner_setup(const Options& o) {
   HorizonMode horizon = HorizonMode::kInfinite;
   if (Result<std::optional<std::string>> h = o.single("horizon"); !h) {
     return Error{h.error()};
@@ -60,22 +49,44 @@ Result<LearnInputs> read_learn_inputs(const Options& o) {
     options.initial_weights = *list;
   }
   if (Status s = options.stop.validate(); !s) return usage_error("options: " + s.error());
+  return LearnerSetup{horizon, std::move(options)};
+}
 
-  std::vector<std::pair<std::string, std::string>> pairs;
-  for (size_t i = 0; i < mdps.size(); ++i) pairs.emplace_back(mdps[i], demos[i]);
-  Result<ProblemFiles> files = load_problem_files(pairs);
-  if (!files) return Error{files.error()};
-  LearnInputs in;
-  in.files = std::make_unique<ProblemFiles>(std::move(*files));
-  Result<LearningProblem> problem = LearningProblem::create(in.files->examples, horizon);
-  if (!problem) return Error{problem.error()};
-  in.problem = std::make_unique<LearningProblem>(std::move(*problem));
+Status finish_learn_inputs(const Options& o, LearnerOptions options, LearnInputs& in) {
   // Every solve of the learners (each MDP of the problem) breaks ties by the same rule.
   Result<SolveParams> solve = read_solve_params(o, in.problem->feature_names());
   if (!solve) return Error{solve.error()};
   options.oracle.solve = std::move(*solve);
   if (Status s = options.validate(in.problem->num_features()); !s) return Error{s.error()};
   in.options = std::move(options);
+  return {};
+}
+
+Result<LearnInputs> read_learn_inputs(const Options& o) {
+  if (o.has("examples") || o.has("environment")) return read_scenario_learn_inputs(o);
+  const std::vector<std::string> mdps = o.all("mdp");
+  const std::vector<std::string> demos = o.all("demos");
+  if (mdps.empty() || demos.empty()) {
+    return usage_error("give at least one --mdp FILE --demos FILE pair");
+  }
+  if (mdps.size() != demos.size()) {
+    return usage_error(
+        "--mdp and --demos come in pairs (the i-th demonstrations are in the i-th MDP), "
+        "but there are " +
+        std::to_string(mdps.size()) + " --mdp and " + std::to_string(demos.size()) + " --demos");
+  }
+  Result<LearnerSetup> setup = read_learner_setup(o);
+  if (!setup) return Error{setup.error()};
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (size_t i = 0; i < mdps.size(); ++i) pairs.emplace_back(mdps[i], demos[i]);
+  Result<ProblemFiles> files = load_problem_files(pairs);
+  if (!files) return Error{files.error()};
+  LearnInputs in;
+  in.files = std::make_unique<ProblemFiles>(std::move(*files));
+  Result<LearningProblem> problem = LearningProblem::create(in.files->examples, setup->horizon);
+  if (!problem) return Error{problem.error()};
+  in.problem = std::make_unique<LearningProblem>(std::move(*problem));
+  if (Status s = finish_learn_inputs(o, std::move(setup->options), in); !s) return Error{s.error()};
   return in;
 }
 
