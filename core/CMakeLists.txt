@@ -62,7 +62,7 @@ styleirl_core_module(styleirl_motion_io
 styleirl_core_module(styleirl_motion_graph
   SOURCES motion/graph/segmentation.cpp motion/graph/take_analysis.cpp
           motion/graph/clip_tags.cpp motion/graph/motion_graph.cpp
-          motion/graph/motion_library.cpp
+          motion/graph/motion_library.cpp motion/graph/gait_figures.cpp
   DEPS styleirl_motion_io)
 
 styleirl_core_module(styleirl_motion_playback

@@ -28,6 +28,8 @@ target_sources(styleirl_cli PRIVATE
   motion_starter_command.cpp
   motion_bench_command.cpp
   motion_play_command.cpp
+  motion_gait_command.cpp
+  stick_figure_png.cpp
 )
 # End of motion.
 

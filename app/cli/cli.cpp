@@ -67,7 +67,7 @@ const std::vector<Command>& commands() {
        "cut into step clips, build the motion graph: {\"clips\", \"edges\", \"components\", ...}",
        run_motion_graph},
       {{"motion", "starter"},
-       "motion starter [--out DIR]",
+       "motion starter [--out DIR] [--figures]",
        "write the bundled procedural clip library (default: assets/motions/)",
        run_motion_starter},
       {{"motion", "bench"},
@@ -79,6 +79,11 @@ const std::vector<Command>& commands() {
        "[--mirror]",
        "clips played as one take, transitions blended and feet planted; --out writes it as BVH",
        run_motion_play},
+      {{"motion", "gait"},
+       "motion gait FILE... [--sketch FILE.png] [--first F] [--step N] [--count N] ...",
+       "per file, one JSON line of gait figures (knee, pelvis, feet, speeds); --sketch draws "
+       "stick figures of the first file",
+       run_motion_gait},
   };
   return list;
 }

@@ -55,6 +55,9 @@ struct GaitSpec {
   double jump_distance = 0.8;
   double jump_flight_s = 0.4;
   double tuck = 0.15;
+  // The clip is made as specified, then mirrored left for right (mirror.h): the left and
+  // right versions of a move are then exact mirror images, each led by its own side's foot.
+  bool mirrored = false;
 };
 
 // The starter humanoid: 1.75 m, metres, T-pose facing +Z, +Y up, names a joint-role search
