@@ -71,7 +71,8 @@ styleirl_core_module(styleirl_motion_playback
   DEPS styleirl_motion_base)
 
 styleirl_core_module(styleirl_motion_generator
-  SOURCES motion/generator/procedural_gait.cpp motion/generator/starter_library.cpp
+  SOURCES motion/generator/procedural_gait.cpp motion/generator/gait_pose.cpp
+          motion/generator/starter_library.cpp
   DEPS styleirl_motion_io)
 
 add_library(styleirl_motion INTERFACE)
