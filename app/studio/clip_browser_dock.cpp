@@ -100,6 +100,7 @@ void ClipBrowserDock::show_connections(int clip) {
       if (s[e] == clip) add(tr("after"), c, g.costs(c)[e]), ++from;
     }
   }
+  connections_->header()->resizeSections(QHeaderView::ResizeToContents);
   const int component = g.component(clip);
   graph_label_->setText(tr("%1: %2 clip(s) may follow, it may follow %3; %4")
                             .arg(motion_->clip_names[clip])

@@ -65,6 +65,8 @@ class MainWindow : public QMainWindow {
   QString last_error() const { return last_error_; }
   QMessageBox* error_box() const { return error_box_; }
   void reset_layout();
+  // Every action of the menus (the shortcut sheet lists them).
+  QList<QAction*> menu_actions() const;
 
  protected:
   void closeEvent(QCloseEvent* event) override;

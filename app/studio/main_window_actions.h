@@ -1,6 +1,7 @@
 #pragma once
 // The window's actions, with the platform's standard shortcuts (QKeySequence's standard keys:
-// Ctrl+N, Ctrl+O, Ctrl+S, Ctrl+Shift+S, Ctrl+Z, Ctrl+Shift+Z, Ctrl+Q on Linux). Undo and redo
+// Ctrl+N, Ctrl+O, Ctrl+S, Ctrl+Shift+S, Ctrl+Z, Ctrl+Shift+Z, Ctrl+Q on Linux; Save As and
+// Redo get Ctrl+Shift+S and Ctrl+Shift+Z where the platform has none). Undo and redo
 // follow the open document's stack through a QUndoGroup.
 
 #include <QAction>

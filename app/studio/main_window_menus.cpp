@@ -24,6 +24,7 @@ void MainWindow::create_actions() {
   auto make = [this](const QString& text, const QKeySequence& key, auto slot) {
     auto* action = new QAction(text, this);
     action->setShortcut(key);
+    action->setObjectName(text);
     connect(action, &QAction::triggered, this, slot);
     return action;
   };
@@ -32,7 +33,11 @@ void MainWindow::create_actions() {
   });
   a.open = make(tr("&Open…"), QKeySequence::Open, [this] { open_dialog(); });
   a.save = make(tr("&Save"), QKeySequence::Save, [this] { save(); });
-  a.save_as = make(tr("Save &As…"), QKeySequence::SaveAs, [this] { save_as_dialog(); });
+  // Desktops without a Save As binding (and plain X) still get Ctrl+Shift+S.
+  const QKeySequence save_as_key = QKeySequence(QKeySequence::SaveAs).isEmpty()
+                                       ? QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)
+                                       : QKeySequence(QKeySequence::SaveAs);
+  a.save_as = make(tr("Save &As…"), save_as_key, [this] { save_as_dialog(); });
   a.open_demo = make(tr("Open the &Demo Project"), QKeySequence(), [this] {
     if (maybe_save()) open_demo();
   });
@@ -55,7 +60,7 @@ void MainWindow::create_actions() {
   connect(viewport_, &ViewportWidget::follow_changed, a.follow, &QAction::setChecked);
   a.reset_layout = make(tr("&Reset Layout"), QKeySequence(), [this] { reset_layout(); });
   a.shortcuts = make(tr("&Keyboard Shortcuts"), QKeySequence(Qt::Key_F1),
-                     [this] { show_shortcut_sheet(this, actions_->all()); });
+                     [this] { show_shortcut_sheet(this, menu_actions()); });
   a.about = make(tr("&About StyleIRL Studio"), QKeySequence(), [this] { show_about(this); });
   connect(playback_, &Playback::playing_changed, a.play,
           [&a](bool playing) { a.play->setText(playing ? tr("&Pause") : tr("&Play")); });
@@ -65,6 +70,8 @@ void MainWindow::create_actions() {
     addAction(action);
   }
 }
+
+QList<QAction*> MainWindow::menu_actions() const { return actions_->all(); }
 
 void MainWindow::create_menus() {
   Actions& a = *actions_;

@@ -3,11 +3,13 @@
 // projects save and reopen whole, and bad files give a message without losing anything.
 // Preferences go to a temporary folder (XDG_CONFIG_HOME), never the user's.
 
+#include <QAction>
 #include <QApplication>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QJsonArray>
+#include <QSet>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStatusBar>
@@ -349,6 +351,33 @@ class StudioGuiTest : public QObject {
     }
     for (const char* licence : {"LGPL", "BSD", "Mozilla Public License", "zlib"}) {
       QVERIFY2(about.contains(QLatin1String(licence)), licence);
+    }
+  }
+
+  void standardShortcuts() {
+    MainWindow w;
+    auto key = [&w](const QString& text) {
+      for (QAction* a : w.menu_actions()) {
+        if (a->text().remove(QLatin1Char('&')).startsWith(text)) return a->shortcuts();
+      }
+      return QList<QKeySequence>{};
+    };
+    auto has = [&](const QString& text, QKeyCombination k) {
+      return key(text).contains(QKeySequence(k));
+    };
+    QVERIFY(has(QStringLiteral("New Project"), Qt::CTRL | Qt::Key_N));
+    QVERIFY(has(QStringLiteral("Open…"), Qt::CTRL | Qt::Key_O));
+    QVERIFY(has(QStringLiteral("Save As"), Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+    QVERIFY(has(QStringLiteral("Save"), Qt::CTRL | Qt::Key_S));
+    QVERIFY(has(QStringLiteral("Undo"), Qt::CTRL | Qt::Key_Z));
+    QVERIFY(has(QStringLiteral("Redo"), Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
+    QVERIFY(has(QStringLiteral("Quit"), Qt::CTRL | Qt::Key_Q));
+    QSet<QString> seen;  // no key does two things
+    for (QAction* a : w.menu_actions()) {
+      for (const QKeySequence& k : a->shortcuts()) {
+        QVERIFY2(!seen.contains(k.toString()), qPrintable(k.toString()));
+        seen.insert(k.toString());
+      }
     }
   }
 
