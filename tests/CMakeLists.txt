@@ -141,7 +141,7 @@ set(STYLEIRL_XVFB ${STYLEIRL_XVFB_RUN} -a -s "-screen 0 1600x1000x24")
 foreach(case opensDemoProject viewportDrawsTheCharacter playAndStepChangeThePose
         clipBrowserPlaysTheSelectedClip settingsEditsAreUndoable saveAndReopenLoseNothing
         corruptFileGivesAMessageAndLosesNothing aMissingMotionLibraryIsNamed aLockedProjectIsRefused
-        aboutNamesEveryLicence standardShortcuts layoutResets)
+        aboutNamesEveryLicence unsavedChangesAreAskedAbout standardShortcuts layoutResets)
   add_test(NAME "studio: window: ${case}"
            COMMAND ${STYLEIRL_XVFB} $<TARGET_FILE:styleirl_studio_gui_tests> ${case})
   set_tests_properties("studio: window: ${case}" PROPERTIES LABELS studio RESOURCE_LOCK xvfb

@@ -9,12 +9,14 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QJsonArray>
+#include <QPushButton>
 #include <QSet>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QUndoStack>
 
 #include <Eigen/Geometry>
@@ -318,6 +320,9 @@ class StudioGuiTest : public QObject {
     QCOMPARE(window_->log()->num_warnings(), 1);
     QVERIFY(!window_->playback()->path());
     QVERIFY(window_->statusBar()->currentMessage().contains(QStringLiteral("no-such-motions")));
+    QFile log_file(window_->log()->file_path());  // the log file has it too
+    QVERIFY(log_file.open(QIODevice::ReadOnly));
+    QVERIFY(log_file.readAll().contains("no-such-motions"));
     const ColourCount n = count_limb_colours(window_->viewport()->grabFramebuffer());
     QCOMPARE(n.left + n.right, 0);  // the ground, and no character
     // After a project whose library loads, one whose library is missing shows none of it.
@@ -352,6 +357,35 @@ class StudioGuiTest : public QObject {
     for (const char* licence : {"LGPL", "BSD", "Mozilla Public License", "zlib"}) {
       QVERIFY2(about.contains(QLatin1String(licence)), licence);
     }
+  }
+
+  void unsavedChangesAreAskedAbout() {
+    MainWindow& w = open_demo_window();
+    w.set_interactive(true);
+    const QString path = dir_.filePath(QStringLiteral("asked.styleirl"));
+    QVERIFY(w.save_project_as(path));
+    w.findChild<InspectorDock*>()->grid_cell_box()->setValue(2.0);
+    QVERIFY(w.isWindowModified());
+    // The prompt names the project; Cancel keeps the window, Discard lets it close.
+    QString asked;
+    auto answer = [&asked](QMessageBox::StandardButton button) {
+      QTimer::singleShot(300, [&asked, button] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        if (!box) return;
+        asked = box->text();
+        box->button(button)->click();
+      });
+    };
+    answer(QMessageBox::Cancel);
+    QVERIFY(!w.close());
+    QVERIFY(asked.contains(QStringLiteral("asked.styleirl")));
+    QVERIFY(w.isVisible());
+    answer(QMessageBox::Discard);
+    QVERIFY(w.close());
+    QVERIFY(!w.isVisible());
+    ProjectRead on_disk = read_project(path);  // discarded: the file has the old cell
+    QVERIFY(on_disk.ok);
+    QCOMPARE(on_disk.data.settings.grid_cell_m, 0.5);
   }
 
   void standardShortcuts() {
