@@ -80,6 +80,14 @@ struct GlRenderer::Impl {
   Grid grid_uploaded;
   bool grid_valid = false;
   QString name;
+  void upload_grid(QOpenGLFunctions* gl, const Grid& grid);
+  void mesh(QOpenGLFunctions* gl, GlMesh& m, const Mat4& model, Rgb c, float alpha, float lit);
+  // Obstacles and limbs, in their colours or all in one (the shadows).
+  void solids(QOpenGLFunctions* gl, const Scene& scene, float alpha, float lit,
+              const Rgb* override_color);
+  void ground_and_grid(QOpenGLFunctions* gl, const Scene& scene);
+  void shadows(QOpenGLFunctions* gl, const Scene& scene);
+
   int u_model = -1, u_normal = -1, u_flatten = -1, u_view_proj = -1, u_color = -1, u_light = -1,
       u_lit = -1;
 };
@@ -131,91 +139,105 @@ void GlRenderer::release() {
   d_->grid_valid = false;
 }
 
+void GlRenderer::Impl::upload_grid(QOpenGLFunctions* gl, const Grid& g) {
+  if (grid_valid && g.cell == grid_uploaded.cell && g.half_cells == grid_uploaded.half_cells &&
+      g.major_every == grid_uploaded.major_every && g.centre == grid_uploaded.centre) {
+    return;
+  }
+  minor_lines.upload(gl, grid_lines(g, false), GL_LINES);
+  major_lines.upload(gl, grid_lines(g, true), GL_LINES);
+  grid_uploaded = g;
+  grid_valid = true;
+}
+
+void GlRenderer::Impl::mesh(QOpenGLFunctions* gl, GlMesh& m, const Mat4& model, Rgb c, float alpha,
+                            float lit) {
+  gl->glUniformMatrix4fv(u_model, 1, GL_FALSE, model.data());
+  if (lit > 0) {
+    const Eigen::Matrix3f normal = model.block<3, 3>(0, 0).inverse().transpose();
+    gl->glUniformMatrix3fv(u_normal, 1, GL_FALSE, normal.data());
+  }
+  gl->glUniform4f(u_color, c.r, c.g, c.b, alpha);
+  gl->glUniform1f(u_lit, lit);
+  m.draw(gl);
+}
+
+void GlRenderer::Impl::solids(QOpenGLFunctions* gl, const Scene& scene, float alpha, float lit,
+                              const Rgb* override_color) {
+  for (const Box& b : scene.boxes) {
+    if (b.kind != BoxKind::obstacle) continue;
+    mesh(gl, cube, translate_scale(b.min, b.max - b.min),
+         override_color ? *override_color : b.color, alpha, lit);
+  }
+  for (const Limb& l : scene.limbs) {
+    const Rgb c = override_color ? *override_color : l.color;
+    const Eigen::Vector3f r = Eigen::Vector3f::Constant(l.radius);
+    mesh(gl, cylinder, limb_matrix(l.a, l.b, l.radius), c, alpha, lit);
+    mesh(gl, sphere, translate_scale(l.b, r), c, alpha, lit);
+    // The joint at a gets its sphere from the limb ending there, unless there is none.
+    const bool capped = std::any_of(scene.limbs.begin(), scene.limbs.end(), [&](const Limb& o) {
+      return o.b == l.a && o.radius >= l.radius;
+    });
+    if (!capped) mesh(gl, sphere, translate_scale(l.a, r), c, alpha, lit);
+  }
+}
+
+void GlRenderer::Impl::ground_and_grid(QOpenGLFunctions* gl, const Scene& scene) {
+  // Slightly below y = 0, so the grid lines and shadows lie on top of it.
+  const Grid& g = scene.grid;
+  const float e = g.extent();
+  const Eigen::Vector3f centre(g.centre.x(), -0.002f, g.centre.y());
+  mesh(gl, ground, translate_scale(centre, Eigen::Vector3f(e, 1, e)), scene.ground, 1, 0);
+  mesh(gl, minor_lines, Mat4::Identity(), Rgb{0.72f, 0.73f, 0.74f}, 1, 0);
+  mesh(gl, major_lines, Mat4::Identity(), Rgb{0.50f, 0.52f, 0.55f}, 1, 0);
+}
+
+void GlRenderer::Impl::shadows(QOpenGLFunctions* gl, const Scene& scene) {
+  // Each shadow pixel is darkened once, however many shapes cover it.
+  gl->glEnable(GL_STENCIL_TEST);
+  gl->glStencilFunc(GL_EQUAL, 0, 0xff);
+  gl->glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+  const Mat4 flatten = shadow_matrix(scene.light, 0.003f);
+  gl->glUniformMatrix4fv(u_flatten, 1, GL_FALSE, flatten.data());
+  const Rgb shadow{0.12f, 0.13f, 0.16f};
+  solids(gl, scene, 0.5f, 0, &shadow);
+  const Mat4 identity = Mat4::Identity();
+  gl->glUniformMatrix4fv(u_flatten, 1, GL_FALSE, identity.data());
+  gl->glDisable(GL_STENCIL_TEST);
+}
+
 void GlRenderer::draw(const Scene& scene, const OrbitCamera& camera, int width, int height) {
   if (!initialized() || width <= 0 || height <= 0) return;
   Impl& d = *d_;
-  const Grid& g = scene.grid;
-  if (!d.grid_valid || g.cell != d.grid_uploaded.cell ||
-      g.half_cells != d.grid_uploaded.half_cells || g.major_every != d.grid_uploaded.major_every ||
-      g.centre != d.grid_uploaded.centre) {
-    d.minor_lines.upload(this, grid_lines(g, false), GL_LINES);
-    d.major_lines.upload(this, grid_lines(g, true), GL_LINES);
-    d.grid_uploaded = g;
-    d.grid_valid = true;
-  }
+  d.upload_grid(this, scene.grid);
   glViewport(0, 0, width, height);
   glClearColor(scene.background.r, scene.background.g, scene.background.b, 1);
   glClearStencil(0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
-
-  QOpenGLShaderProgram& p = *d.program;
-  p.bind();
+  d.program->bind();
   const Mat4 view_proj =
       camera.projection(static_cast<float>(width) / static_cast<float>(height)) * camera.view();
-  glUniformMatrix4fv(d.u_view_proj, 1, GL_FALSE, view_proj.data());
-  glUniform3f(d.u_light, scene.light.x(), scene.light.y(), scene.light.z());
   const Mat4 identity = Mat4::Identity();
+  glUniformMatrix4fv(d.u_view_proj, 1, GL_FALSE, view_proj.data());
   glUniformMatrix4fv(d.u_flatten, 1, GL_FALSE, identity.data());
-  auto draw_mesh = [&](GlMesh& mesh, const Mat4& model, Rgb c, float alpha, float lit) {
-    glUniformMatrix4fv(d.u_model, 1, GL_FALSE, model.data());
-    if (lit > 0) {
-      const Eigen::Matrix3f normal = model.block<3, 3>(0, 0).inverse().transpose();
-      glUniformMatrix3fv(d.u_normal, 1, GL_FALSE, normal.data());
-    }
-    glUniform4f(d.u_color, c.r, c.g, c.b, alpha);
-    glUniform1f(d.u_lit, lit);
-    mesh.draw(this);
-  };
-  auto draw_solids = [&](float alpha, float lit, const Rgb* override_color) {
-    for (const Box& b : scene.boxes) {
-      if (b.kind != BoxKind::obstacle) continue;
-      draw_mesh(d.cube, translate_scale(b.min, b.max - b.min),
-                override_color ? *override_color : b.color, alpha, lit);
-    }
-    for (const Limb& l : scene.limbs) {
-      const Rgb c = override_color ? *override_color : l.color;
-      const Eigen::Vector3f r = Eigen::Vector3f::Constant(l.radius);
-      draw_mesh(d.cylinder, limb_matrix(l.a, l.b, l.radius), c, alpha, lit);
-      draw_mesh(d.sphere, translate_scale(l.b, r), c, alpha, lit);
-      // The joint at a gets its sphere from the limb ending there, unless there is none.
-      const bool capped = std::any_of(scene.limbs.begin(), scene.limbs.end(), [&](const Limb& o) {
-        return o.b == l.a && o.radius >= l.radius;
-      });
-      if (!capped) draw_mesh(d.sphere, translate_scale(l.a, r), c, alpha, lit);
-    }
-  };
-
-  // Ground, slightly below y = 0 so the grid lines and shadows lie on top of it.
-  const float e = g.extent();
-  const Eigen::Vector3f centre(g.centre.x(), -0.002f, g.centre.y());
-  draw_mesh(d.ground, translate_scale(centre, Eigen::Vector3f(e, 1, e)), scene.ground, 1, 0);
-  draw_mesh(d.minor_lines, identity, Rgb{0.72f, 0.73f, 0.74f}, 1, 0);
-  draw_mesh(d.major_lines, identity, Rgb{0.50f, 0.52f, 0.55f}, 1, 0);
-
+  glUniform3f(d.u_light, scene.light.x(), scene.light.y(), scene.light.z());
+  d.ground_and_grid(this, scene);
+  // Translucent layers on the ground: shadows, then goal regions; they write no depth.
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_FALSE);
-  if (scene.shadows) {
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_EQUAL, 0, 0xff);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
-    const Mat4 flatten = shadow_matrix(scene.light, 0.003f);
-    glUniformMatrix4fv(d.u_flatten, 1, GL_FALSE, flatten.data());
-    const Rgb shadow{0.12f, 0.13f, 0.16f};
-    draw_solids(0.5f, 0, &shadow);
-    glUniformMatrix4fv(d.u_flatten, 1, GL_FALSE, identity.data());
-    glDisable(GL_STENCIL_TEST);
-  }
+  if (scene.shadows) d.shadows(this, scene);
   for (const Box& b : scene.boxes) {
-    if (b.kind == BoxKind::goal)
-      draw_mesh(d.cube, translate_scale(b.min, b.max - b.min), b.color, 0.45f, 0);
+    if (b.kind == BoxKind::goal) {
+      d.mesh(this, d.cube, translate_scale(b.min, b.max - b.min), b.color, 0.45f, 0);
+    }
   }
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
-  draw_solids(1, 1, nullptr);
-  p.release();
+  d.solids(this, scene, 1, 1, nullptr);
+  d.program->release();
 }
 
 }  // namespace styleirl::render
