@@ -132,21 +132,27 @@ target_compile_definitions(styleirl_studio_tests PRIVATE STYLEIRL_SOURCE_DIR="${
 styleirl_warnings(styleirl_studio_tests)
 catch_discover_tests(styleirl_studio_tests TEST_PREFIX "studio: " PROPERTIES LABELS studio)
 
-add_executable(styleirl_studio_gui_tests studio/studio_gui_test.cpp)
-set_target_properties(styleirl_studio_gui_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(styleirl_studio_gui_tests PRIVATE styleirl_studio_lib Qt6::Test)
-styleirl_warnings(styleirl_studio_gui_tests)
 find_program(STYLEIRL_XVFB_RUN xvfb-run REQUIRED)
 set(STYLEIRL_XVFB ${STYLEIRL_XVFB_RUN} -a -s "-screen 0 1600x1000x24")
-foreach(case opensDemoProject viewportDrawsTheCharacter playAndStepChangeThePose
-        clipBrowserPlaysTheSelectedClip settingsEditsAreUndoable saveAndReopenLoseNothing
-        corruptFileGivesAMessageAndLosesNothing aMissingMotionLibraryIsNamed aLockedProjectIsRefused
-        aboutNamesEveryLicence unsavedChangesAreAskedAbout standardShortcuts layoutResets)
-  add_test(NAME "studio: window: ${case}"
-           COMMAND ${STYLEIRL_XVFB} $<TARGET_FILE:styleirl_studio_gui_tests> ${case})
-  set_tests_properties("studio: window: ${case}" PROPERTIES LABELS studio RESOURCE_LOCK xvfb
-                       FAIL_REGULAR_EXPRESSION "FAIL!|Totals: [0-9]+ passed, [1-9]")
-endforeach()
+# studio_gui_tests(NAME SOURCE CASES...): a Qt Test executable, one ctest entry per case.
+function(studio_gui_tests name source)
+  add_executable(${name} ${source})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE styleirl_studio_lib Qt6::Test)
+  styleirl_warnings(${name})
+  foreach(case ${ARGN})
+    add_test(NAME "studio: window: ${case}" COMMAND ${STYLEIRL_XVFB} $<TARGET_FILE:${name}> ${case})
+    set_tests_properties("studio: window: ${case}" PROPERTIES LABELS studio RESOURCE_LOCK xvfb
+                         FAIL_REGULAR_EXPRESSION "FAIL!|Totals: [0-9]+ passed, [1-9]")
+  endforeach()
+endfunction()
+studio_gui_tests(styleirl_studio_window_tests studio/studio_window_test.cpp
+  opensDemoProject viewportDrawsTheCharacter playAndStepChangeThePose
+  clipBrowserPlaysTheSelectedClip settingsEditsAreUndoable aboutNamesEveryLicence
+  standardShortcuts layoutResets)
+studio_gui_tests(styleirl_studio_project_tests studio/studio_project_test.cpp
+  saveAndReopenLoseNothing corruptFileGivesAMessageAndLosesNothing aMissingMotionLibraryIsNamed
+  aLockedProjectIsRefused unsavedChangesAreAskedAbout)
 
 # The binary: --screenshot writes a picture and exits 0; a bad option exits 2 naming it.
 add_test(NAME "studio: binary takes a screenshot"

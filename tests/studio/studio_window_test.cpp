@@ -1,3 +1,8 @@
+// The studio's window as a user meets it: the demo project opens and plays, the viewport really
+// draws the character (read back pixels), play, step, scrub and speed move it, the clip browser
+// plays a clip, settings edits undo, and the menus have the standard shortcuts.
+// Under Xvfb (a real X server and Mesa's OpenGL); preferences go to a temporary folder.
+
 // The studio as a user meets it, under Xvfb (a real X server and Mesa's OpenGL): the demo
 // project opens and plays, the viewport really draws the character, play and step move it,
 // projects save and reopen whole, and bad files give a message without losing anything.
@@ -34,66 +39,25 @@
 #include "app/studio/studio_paths.h"
 #include "app/studio/viewport_widget.h"
 #include "render/scene_builder.h"
+#include "tests/studio/gui_test_util.h"
 
 using namespace styleirl::studio;
+using namespace styleirl::studio::testing;
 
-namespace {
-
-// Pixels near a limb colour, however it is shaded: the hue's channel order is kept.
-struct ColourCount {
-  int left = 0, right = 0;
-};
-ColourCount count_limb_colours(const QImage& image) {
-  ColourCount n;
-  for (int y = 0; y < image.height(); ++y) {
-    for (int x = 0; x < image.width(); ++x) {
-      const QColor c = image.pixelColor(x, y);
-      if (c.blue() > c.red() + 60 && c.blue() > c.green() + 20) ++n.left;
-      if (c.red() > c.blue() + 80 && c.green() > c.blue() + 40) ++n.right;
-    }
-  }
-  return n;
-}
-
-double pose_distance(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
-  double d = 0;
-  for (size_t i = 0; i < a.size(); ++i) d = std::max(d, (a[i] - b[i]).norm());
-  return d;
-}
-
-}  // namespace
-
-class StudioGuiTest : public QObject {
+class StudioWindowTest : public QObject {
   Q_OBJECT
 
  private:
   std::unique_ptr<MainWindow> window_;
   QTemporaryDir dir_;
 
-  // A shown window with the demo playing.
-  MainWindow& open_demo_window() {
-    window_ = std::make_unique<MainWindow>();
-    window_->set_interactive(false);
-    window_->resize(1500, 920);
-    window_->show();
-    [&] { QVERIFY(QTest::qWaitForWindowExposed(window_.get())); }();
-    [&] { QVERIFY(window_->open_demo()); }();
-    [&] { QTRY_VERIFY_WITH_TIMEOUT(window_->playback()->path() != nullptr, 30000); }();
-    return *window_;
-  }
-
-  QString write_file(const QString& name, const QByteArray& bytes) {
-    QFile f(dir_.filePath(name));
-    if (!f.open(QIODevice::WriteOnly)) return {};
-    f.write(bytes);
-    return f.fileName();
-  }
-
  private slots:
   void cleanup() { window_.reset(); }
 
   void opensDemoProject() {
-    MainWindow& w = open_demo_window();
+    window_ = demo_window();
+    QVERIFY(window_);
+    MainWindow& w = *window_;
     QVERIFY(w.windowTitle().contains(QStringLiteral("Demo (copy)")));
     QVERIFY(w.isWindowModified());  // a copy that was never saved
     QVERIFY(w.document()->file_path().isEmpty());
@@ -111,7 +75,9 @@ class StudioGuiTest : public QObject {
   }
 
   void viewportDrawsTheCharacter() {
-    MainWindow& w = open_demo_window();
+    window_ = demo_window();
+    QVERIFY(window_);
+    MainWindow& w = *window_;
     w.playback()->pause();
     w.playback()->seek(2.0);
     w.viewport()->snap_camera();
@@ -148,7 +114,9 @@ class StudioGuiTest : public QObject {
   }
 
   void playAndStepChangeThePose() {
-    MainWindow& w = open_demo_window();
+    window_ = demo_window();
+    QVERIFY(window_);
+    MainWindow& w = *window_;
     Playback& p = *w.playback();
     p.pause();
     p.seek(0);
@@ -190,7 +158,9 @@ class StudioGuiTest : public QObject {
   }
 
   void clipBrowserPlaysTheSelectedClip() {
-    MainWindow& w = open_demo_window();
+    window_ = demo_window();
+    QVERIFY(window_);
+    MainWindow& w = *window_;
     const LoadedMotionPtr m = w.motion()->motion();
     int clip = 0;
     while (!m->library.clips[clip].tags.walk) ++clip;
@@ -206,7 +176,9 @@ class StudioGuiTest : public QObject {
   }
 
   void settingsEditsAreUndoable() {
-    MainWindow& w = open_demo_window();
+    window_ = demo_window();
+    QVERIFY(window_);
+    MainWindow& w = *window_;
     QUndoStack* undo = w.document()->undo_stack();
     auto* inspector = w.findChild<InspectorDock*>();
     QVERIFY(inspector);
@@ -229,126 +201,6 @@ class StudioGuiTest : public QObject {
     QCOMPARE(w.document()->data().settings.grid_cell_m, 1.0);
   }
 
-  void saveAndReopenLoseNothing() {
-    ProjectData d = new_project(starter_motions_path());
-    d.name = QStringLiteral("Round trip");
-    d.environments.push_back(
-        {QStringLiteral("Map"),
-         QJsonObject{{"name", "Map"},
-                     {"scenario", "map"},
-                     {"obstacles",
-                      QJsonArray{QJsonObject{
-                          {"min", QJsonArray{1, 1}}, {"max", QJsonArray{2, 2}}, {"height", 0.8}}}},
-                     {"not_yet_known", "kept"}}});
-    d.examples.push_back(
-        {QStringLiteral("E"),
-         QJsonObject{{"name", "E"}, {"environment", "Map"}, {"clips", QJsonArray{1, 2, 3}}}});
-    d.styles.push_back(
-        {QStringLiteral("S"),
-         QJsonObject{{"name", "S"}, {"scenario", "map"}, {"weights", QJsonArray{1.5, -2}}}});
-    QString error;
-    const QString first = dir_.filePath(QStringLiteral("first.styleirl"));
-    QVERIFY(write_project(d, first, &error));
-    window_ = std::make_unique<MainWindow>();
-    window_->set_interactive(false);
-    QVERIFY(window_->open_project(first));
-    QVERIFY(!window_->isWindowModified());
-    window_->findChild<InspectorDock*>()->speed_box()->setValue(2.0);
-    QVERIFY(window_->document()->is_modified());
-    const QString second = dir_.filePath(QStringLiteral("second.styleirl"));
-    QVERIFY(window_->save_project_as(second));
-    QVERIFY(!window_->document()->is_modified());
-    QCOMPARE(window_->document()->file_path(), second);
-    QCOMPARE(recent_projects().front(), second);
-    d.settings.playback_speed = 2.0;
-    window_.reset();  // closes the project and frees its lock
-    window_ = std::make_unique<MainWindow>();
-    window_->set_interactive(false);
-    QVERIFY(window_->open_project(second));
-    QVERIFY(window_->document()->data() == d);
-    QCOMPARE(window_->document()->data().environments[0].json.value("not_yet_known").toString(),
-             QStringLiteral("kept"));
-  }
-
-  void corruptFileGivesAMessageAndLosesNothing() {
-    ProjectData d = new_project(starter_motions_path());
-    d.name = QStringLiteral("Good");
-    QString error;
-    const QString good = dir_.filePath(QStringLiteral("good.styleirl"));
-    QVERIFY(write_project(d, good, &error));
-    QFile f(good);
-    QVERIFY(f.open(QIODevice::ReadOnly));
-    const QByteArray good_bytes = f.readAll();
-    f.close();
-    window_ = std::make_unique<MainWindow>();
-    window_->set_interactive(false);
-    window_->show();
-    QVERIFY(window_->open_project(good));
-    const QString corrupt =
-        write_file(QStringLiteral("corrupt.styleirl"), good_bytes.left(good_bytes.size() / 2));
-    QVERIFY(!window_->open_project(corrupt));
-    QVERIFY(window_->error_box() && window_->error_box()->isVisible());
-    QVERIFY(window_->error_box()->text().contains(corrupt));
-    QVERIFY(window_->error_box()->text().contains(QStringLiteral("not valid JSON")));
-    QCOMPARE(window_->document()->file_path(), good);  // the good project is still open
-    // A newer version is refused the same way.
-    const QString newer =
-        write_file(QStringLiteral("newer.styleirl"),
-                   QByteArray(good_bytes).replace("styleirl-project/1", "styleirl-project/9"));
-    QVERIFY(!window_->open_project(newer));
-    QVERIFY(window_->last_error().contains(QStringLiteral("newer")));
-    // A save the disk refuses (a file where its folder should be) names the path and leaves
-    // the open project's file alone.
-    write_file(QStringLiteral("blocker"), "x");
-    QVERIFY(!window_->save_project_as(dir_.filePath(QStringLiteral("blocker/p.styleirl"))));
-    QVERIFY(window_->last_error().contains(QStringLiteral("blocker")));
-    QCOMPARE(window_->document()->file_path(), good);
-    QVERIFY(f.open(QIODevice::ReadOnly));
-    QCOMPARE(f.readAll(), good_bytes);
-  }
-
-  void aMissingMotionLibraryIsNamed() {
-    ProjectData d = new_project(dir_.filePath(QStringLiteral("no-such-motions")));
-    QString error;
-    const QString path = dir_.filePath(QStringLiteral("nomotion.styleirl"));
-    QVERIFY(write_project(d, path, &error));
-    window_ = std::make_unique<MainWindow>();
-    window_->set_interactive(false);
-    window_->show();
-    QVERIFY(window_->open_project(path));  // the project opens; its motion does not
-    QTRY_VERIFY_WITH_TIMEOUT(!window_->motion()->busy(), 30000);
-    QCOMPARE(window_->log()->num_warnings(), 1);
-    QVERIFY(!window_->playback()->path());
-    QVERIFY(window_->statusBar()->currentMessage().contains(QStringLiteral("no-such-motions")));
-    QFile log_file(window_->log()->file_path());  // the log file has it too
-    QVERIFY(log_file.open(QIODevice::ReadOnly));
-    QVERIFY(log_file.readAll().contains("no-such-motions"));
-    const ColourCount n = count_limb_colours(window_->viewport()->grabFramebuffer());
-    QCOMPARE(n.left + n.right, 0);  // the ground, and no character
-    // After a project whose library loads, one whose library is missing shows none of it.
-    QVERIFY(window_->open_demo());
-    QTRY_VERIFY_WITH_TIMEOUT(window_->playback()->path() != nullptr, 30000);
-    QVERIFY(window_->open_project(path));
-    QTRY_VERIFY_WITH_TIMEOUT(!window_->motion()->busy(), 30000);
-    QVERIFY(!window_->playback()->path());
-    QVERIFY(!window_->motion()->motion());
-    QCOMPARE(window_->clip_browser()->num_rows(), 0);
-  }
-
-  void aLockedProjectIsRefused() {
-    ProjectData d = new_project(starter_motions_path());
-    QString error;
-    const QString path = dir_.filePath(QStringLiteral("locked.styleirl"));
-    QVERIFY(write_project(d, path, &error));
-    std::unique_ptr<ProjectDocument> first = ProjectDocument::open(path, false, &error);
-    QVERIFY(first);
-    std::unique_ptr<ProjectDocument> second = ProjectDocument::open(path, false, &error);
-    QVERIFY(!second);
-    QVERIFY(error.contains(QStringLiteral("open in another StyleIRL Studio")));
-    first.reset();
-    QVERIFY(ProjectDocument::open(path, false, &error));
-  }
-
   void aboutNamesEveryLicence() {
     const QString about = about_text();
     for (const char* name : {"Qt", "Qhull", "Assimp", "Eigen", "SDL2", "starter motion library"}) {
@@ -357,35 +209,6 @@ class StudioGuiTest : public QObject {
     for (const char* licence : {"LGPL", "BSD", "Mozilla Public License", "zlib"}) {
       QVERIFY2(about.contains(QLatin1String(licence)), licence);
     }
-  }
-
-  void unsavedChangesAreAskedAbout() {
-    MainWindow& w = open_demo_window();
-    w.set_interactive(true);
-    const QString path = dir_.filePath(QStringLiteral("asked.styleirl"));
-    QVERIFY(w.save_project_as(path));
-    w.findChild<InspectorDock*>()->grid_cell_box()->setValue(2.0);
-    QVERIFY(w.isWindowModified());
-    // The prompt names the project; Cancel keeps the window, Discard lets it close.
-    QString asked;
-    auto answer = [&asked](QMessageBox::StandardButton button) {
-      QTimer::singleShot(300, [&asked, button] {
-        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-        if (!box) return;
-        asked = box->text();
-        box->button(button)->click();
-      });
-    };
-    answer(QMessageBox::Cancel);
-    QVERIFY(!w.close());
-    QVERIFY(asked.contains(QStringLiteral("asked.styleirl")));
-    QVERIFY(w.isVisible());
-    answer(QMessageBox::Discard);
-    QVERIFY(w.close());
-    QVERIFY(!w.isVisible());
-    ProjectRead on_disk = read_project(path);  // discarded: the file has the old cell
-    QVERIFY(on_disk.ok);
-    QCOMPARE(on_disk.data.settings.grid_cell_m, 0.5);
   }
 
   void standardShortcuts() {
@@ -416,7 +239,9 @@ class StudioGuiTest : public QObject {
   }
 
   void layoutResets() {
-    MainWindow& w = open_demo_window();
+    window_ = demo_window();
+    QVERIFY(window_);
+    MainWindow& w = *window_;
     auto* clips = w.findChild<QDockWidget*>(QStringLiteral("ClipBrowserDock"));
     QVERIFY(clips && clips->isVisible());
     clips->hide();
@@ -426,15 +251,6 @@ class StudioGuiTest : public QObject {
   }
 };
 
-int main(int argc, char** argv) {
-  QTemporaryDir settings_dir;
-  qputenv("XDG_CONFIG_HOME", settings_dir.filePath(QStringLiteral("config")).toUtf8());
-  qputenv("XDG_DATA_HOME", settings_dir.filePath(QStringLiteral("data")).toUtf8());
-  set_default_gl_format();
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName(QStringLiteral("StyleIRL-tests"));
-  StudioGuiTest test;
-  return QTest::qExec(&test, argc, argv);
-}
+int main(int argc, char** argv) { return run_gui_test<StudioWindowTest>(argc, argv); }
 
-#include "studio_gui_test.moc"
+#include "studio_window_test.moc"
