@@ -149,7 +149,7 @@ endfunction()
 studio_gui_tests(styleirl_studio_window_tests studio/studio_window_test.cpp
   opensDemoProject viewportDrawsTheCharacter playAndStepChangeThePose
   clipBrowserPlaysTheSelectedClip settingsEditsAreUndoable aboutNamesEveryLicence
-  standardShortcuts layoutResets)
+  standardShortcuts layoutIsKeptAndResets)
 studio_gui_tests(styleirl_studio_project_tests studio/studio_project_test.cpp
   saveAndReopenLoseNothing corruptFileGivesAMessageAndLosesNothing aMissingMotionLibraryIsNamed
   aLockedProjectIsRefused unsavedChangesAreAskedAbout)
@@ -168,6 +168,14 @@ set_tests_properties("studio: binary refuses an unknown environment" PROPERTIES 
                      RESOURCE_LOCK xvfb
                      ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/studio_config"
                      PASS_REGULAR_EXPRESSION "no environment called \"Nowhere\" \\(it has: Open ground, Obstacle map\\)\nexit=2\n$")
+add_test(NAME "studio: binary names a corrupt project and exits 1"
+         COMMAND sh -c "printf '{\"format\": ' > $2 && $0 -a -s '-screen 0 1600x1000x24' $1 $2 --screenshot x.png 2>&1; echo exit=$?"
+                 ${STYLEIRL_XVFB_RUN} $<TARGET_FILE:styleirl-studio>
+                 ${CMAKE_CURRENT_BINARY_DIR}/studio_corrupt.styleirl)
+set_tests_properties("studio: binary names a corrupt project and exits 1" PROPERTIES
+                     LABELS studio RESOURCE_LOCK xvfb
+                     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/studio_config"
+                     PASS_REGULAR_EXPRESSION "studio_corrupt.styleirl: not valid JSON at byte [0-9]+[^\n]*\nexit=1\n$")
 add_test(NAME "studio: binary refuses an unknown option"
          COMMAND sh -c "$0 --preview-styl x 2>&1; echo exit=$?" $<TARGET_FILE:styleirl-studio>)
 set_tests_properties("studio: binary refuses an unknown option" PROPERTIES LABELS studio

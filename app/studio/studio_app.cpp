@@ -25,18 +25,21 @@ void set_default_gl_format() {
 
 namespace {
 
-// The named project, else the last one that still exists, else the demo (as a copy).
-void open_first_project(MainWindow& window, const StudioOptions& o) {
+// The named project, else the last one that still exists, else the demo (as a copy). A named
+// project that cannot be opened leaves the demo open behind the message; automated runs fail.
+bool open_first_project(MainWindow& window, const StudioOptions& o, bool automated) {
   if (!o.project.empty()) {
-    if (!window.open_project(QString::fromStdString(o.project))) window.open_demo();
-    return;
+    if (window.open_project(QString::fromStdString(o.project))) return true;
+    if (automated) return false;
+    window.open_demo();
+    return true;
   }
   const QStringList recent = recent_projects();
   if (!recent.isEmpty() && QFileInfo::exists(recent.front()) &&
       window.open_project(recent.front())) {
-    return;
+    return true;
   }
-  window.open_demo();
+  return window.open_demo();
 }
 
 }  // namespace
@@ -69,7 +72,10 @@ int run_studio(int argc, char** argv) {
     std::fprintf(stderr, "styleirl-studio: %s: no such project file\n", o.project.c_str());
     return 2;
   }
-  open_first_project(window, o);
+  if (!open_first_project(window, o, automated)) {
+    std::fprintf(stderr, "styleirl-studio: %s\n", qPrintable(window.last_error()));
+    return 1;
+  }
   if (!o.environment.empty() && !window.select_environment(QString::fromStdString(o.environment))) {
     QStringList names;
     for (const ProjectItem& e : window.document()->data().environments) names << e.name;

@@ -10,7 +10,10 @@ StudioLog::StudioLog(QObject* parent) : QObject(parent) {
   const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation);
   if (!dir.isEmpty() && QDir().mkpath(dir)) {
     file_.setFileName(QDir(dir).filePath(QStringLiteral("styleirl-studio.log")));
-    if (!file_.open(QIODevice::Append | QIODevice::Text)) file_.setFileName(QString());
+    // The log keeps the last runs only: past 1 MB it starts again.
+    const QIODevice::OpenMode mode =
+        file_.size() > (1 << 20) ? QIODevice::WriteOnly | QIODevice::Truncate : QIODevice::Append;
+    if (!file_.open(mode | QIODevice::Text)) file_.setFileName(QString());
   }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // StudioLog: the studio's messages (information, warnings such as a clip that could not be
 // used, errors), shown in the log dock and appended to a log file. The file is
-// styleirl-studio.log in the application's data folder (QStandardPaths::AppLocalDataLocation).
+// styleirl-studio.log in the application's data folder (QStandardPaths::AppLocalDataLocation),
+// started again when it has grown past 1 MB.
 
 #include <QFile>
 #include <QObject>

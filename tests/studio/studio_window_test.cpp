@@ -238,16 +238,21 @@ class StudioWindowTest : public QObject {
     }
   }
 
-  void layoutResets() {
+  void layoutIsKeptAndResets() {
     window_ = demo_window();
     QVERIFY(window_);
-    MainWindow& w = *window_;
-    auto* clips = w.findChild<QDockWidget*>(QStringLiteral("ClipBrowserDock"));
-    QVERIFY(clips && clips->isVisible());
-    clips->hide();
-    QVERIFY(!clips->isVisible());
-    w.reset_layout();
-    QVERIFY(clips->isVisible());
+    auto clips = [](MainWindow& w) {
+      return w.findChild<QDockWidget*>(QStringLiteral("ClipBrowserDock"));
+    };
+    QVERIFY(clips(*window_)->isVisible());
+    clips(*window_)->hide();
+    QVERIFY(window_->close());  // saves the layout in QSettings
+    window_ = std::make_unique<MainWindow>();
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QVERIFY(!clips(*window_)->isVisible());  // the next window has it hidden too
+    window_->reset_layout();
+    QVERIFY(clips(*window_)->isVisible());
   }
 };
 
