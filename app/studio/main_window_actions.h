@@ -17,6 +17,7 @@ struct MainWindow::Actions {
   QAction *new_project = nullptr, *open = nullptr, *save = nullptr, *save_as = nullptr;
   QAction *open_demo = nullptr, *quit = nullptr, *undo = nullptr, *redo = nullptr;
   QAction *play = nullptr, *step = nullptr, *to_start = nullptr, *follow = nullptr;
+  QAction* show_state = nullptr;
   QAction *reset_layout = nullptr, *shortcuts = nullptr, *about = nullptr;
   QMenu* recent = nullptr;
   QUndoGroup undo_group;
@@ -26,8 +27,8 @@ struct MainWindow::Actions {
     undo_group.setActiveStack(stack);
   }
   QList<QAction*> all() const {
-    return {new_project, open, save,     save_as, open_demo,    quit,      undo, redo,
-            play,        step, to_start, follow,  reset_layout, shortcuts, about};
+    return {new_project, open, save,     save_as, open_demo,  quit,         undo,      redo,
+            play,        step, to_start, follow,  show_state, reset_layout, shortcuts, about};
   }
 };
 

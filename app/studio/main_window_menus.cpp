@@ -2,6 +2,7 @@
 
 #include <QApplication>
 #include <QMenuBar>
+#include <QSettings>
 
 #include "app/studio/clip_browser_dock.h"
 #include "app/studio/environments_dock.h"
@@ -58,6 +59,13 @@ void MainWindow::create_actions() {
   a.follow->setCheckable(true);
   a.follow->setChecked(viewport_->follow());
   connect(viewport_, &ViewportWidget::follow_changed, a.follow, &QAction::setChecked);
+  a.show_state = make(tr("Character &State"), QKeySequence(Qt::Key_S), [this](bool on) {
+    viewport_->set_show_state(on);
+    QSettings().setValue(QStringLiteral("view/show_state"), on);
+  });
+  a.show_state->setCheckable(true);
+  a.show_state->setChecked(QSettings().value(QStringLiteral("view/show_state"), true).toBool());
+  viewport_->set_show_state(a.show_state->isChecked());
   a.reset_layout = make(tr("&Reset Layout"), QKeySequence(), [this] { reset_layout(); });
   a.shortcuts = make(tr("&Keyboard Shortcuts"), QKeySequence(Qt::Key_F1),
                      [this] { show_shortcut_sheet(this, menu_actions()); });
@@ -93,7 +101,7 @@ void MainWindow::create_menus() {
   }
   view->addAction(playback_bar_->toggleViewAction());
   view->addSeparator();
-  view->addActions({a.follow, a.reset_layout});
+  view->addActions({a.follow, a.show_state, a.reset_layout});
   QMenu* play = menuBar()->addMenu(tr("&Playback"));
   play->addActions({a.play, a.step, a.to_start});
   QMenu* help = menuBar()->addMenu(tr("&Help"));

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <QLabel>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QWheelEvent>
@@ -16,6 +17,14 @@ ViewportWidget::ViewportWidget(Playback* playback, QWidget* parent)
     : QOpenGLWidget(parent), playback_(playback) {
   setMinimumSize(320, 240);
   setFocusPolicy(Qt::StrongFocus);
+  state_label_ = new QLabel(this);
+  state_label_->setObjectName(QStringLiteral("StateOverlay"));
+  state_label_->setStyleSheet(QStringLiteral(
+      "QLabel { background: rgba(255, 255, 255, 210); color: black; padding: 4px 6px; }"));
+  state_label_->move(10, 10);
+  state_label_->hide();
+  connect(playback_, &Playback::time_changed, this, &ViewportWidget::update_state_label);
+  connect(playback_, &Playback::path_changed, this, &ViewportWidget::update_state_label);
   connect(playback_, &Playback::time_changed, this, qOverload<>(&QWidget::update));
   connect(playback_, &Playback::path_changed, this, [this] {
     snap_ = true;
@@ -91,6 +100,32 @@ void ViewportWidget::paintGL() {
   const qreal dpr = devicePixelRatioF();
   renderer_.draw(build_scene(), camera_, static_cast<int>(std::lround(width() * dpr)),
                  static_cast<int>(std::lround(height() * dpr)));
+}
+
+void ViewportWidget::update_state_label() {
+  const ClipPathPtr& path = playback_->path();
+  state_label_->setVisible(show_state_ && path);
+  if (!state_label_->isVisible()) return;
+  const Eigen::Vector3d root = playback_->world_positions().front();
+  const int k = playback_->current_clip();
+  const QVector<int>& clips = playback_->clips();
+  state_label_->setText(
+      tr("%1\nclip %2 of %3%4\nt = %5 s\nroot x %6 m, z %7 m, cell (%8, %9)")
+          .arg(playback_->label())
+          .arg(k + 1)
+          .arg(path->num_clips())
+          .arg(k < clips.size() ? tr(" (library clip %1)").arg(clips[k]) : QString())
+          .arg(playback_->clock().time(), 0, 'f', 2)
+          .arg(root.x(), 0, 'f', 2)
+          .arg(root.z(), 0, 'f', 2)
+          .arg(static_cast<int>(std::floor(root.x() / grid_cell_)))
+          .arg(static_cast<int>(std::floor(root.z() / grid_cell_))));
+  state_label_->adjustSize();
+}
+
+void ViewportWidget::set_show_state(bool on) {
+  show_state_ = on;
+  update_state_label();
 }
 
 void ViewportWidget::set_continuous(bool on) {

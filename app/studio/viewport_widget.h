@@ -11,6 +11,8 @@
 #include <QElapsedTimer>
 #include <QOpenGLWidget>
 
+class QLabel;
+
 #include "app/studio/environment_shapes.h"
 #include "render/camera.h"
 #include "render/gl_renderer.h"
@@ -30,6 +32,7 @@ class ViewportWidget : public QOpenGLWidget {
   render::OrbitCamera& camera() { return camera_; }
   QString gl_renderer() const { return renderer_.renderer_name(); }
   bool follow() const { return follow_; }
+  bool show_state() const { return show_state_; }
   // The scene of the current moment, as paintGL draws it.
   render::Scene build_scene() const;
   // Renders continuously (the next frame is requested when one is shown): --bench-frames.
@@ -42,6 +45,8 @@ class ViewportWidget : public QOpenGLWidget {
   void set_grid_cell(double metres);
   void set_shadows(bool on);
   void set_follow(bool on);
+  // The state overlay: the clip playing, the time, the character's position and cell.
+  void set_show_state(bool on);
 
  signals:
   void follow_changed(bool on);
@@ -61,16 +66,18 @@ class ViewportWidget : public QOpenGLWidget {
   void release_gl();
   void update_follow();
   QString describe_pick(float x, float y) const;
+  void update_state_label();
 
   Playback* playback_;
   render::GlRenderer renderer_;
   render::OrbitCamera camera_;
   EnvironmentShapes shapes_;
   double grid_cell_ = 0.5;
-  bool shadows_ = true, follow_ = true, continuous_ = false, snap_ = true;
+  bool shadows_ = true, follow_ = true, show_state_ = false, continuous_ = false, snap_ = true;
   QPointF press_pos_, last_pos_;
   bool dragged_ = false;
   QElapsedTimer frame_timer_;
+  QLabel* state_label_ = nullptr;  // the state overlay, a child widget over the GL picture
 };
 
 }  // namespace styleirl::studio

@@ -14,6 +14,7 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QJsonArray>
+#include <QLabel>
 #include <QPushButton>
 #include <QSet>
 #include <QSignalSpy>
@@ -72,6 +73,12 @@ class StudioWindowTest : public QObject {
     QVERIFY(w.playback()->clock().playing());
     QVERIFY(w.playback()->path()->num_clips() == w.document()->data().settings.wander_clips);
     QCOMPARE(w.log()->num_warnings(), 0);
+    // The state overlay says where the character is, and View > Character State hides it.
+    auto* overlay = w.viewport()->findChild<QLabel*>(QStringLiteral("StateOverlay"));
+    QVERIFY(overlay && overlay->isVisible());
+    QVERIFY(overlay->text().contains(QStringLiteral("cell (")));
+    w.viewport()->set_show_state(false);
+    QVERIFY(!overlay->isVisible());
   }
 
   void viewportDrawsTheCharacter() {
