@@ -12,6 +12,7 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QJsonArray>
 #include <QLabel>
@@ -151,11 +152,16 @@ class StudioWindowTest : public QObject {
     w.findChild<InspectorDock*>()->speed_box()->setValue(0.25);
     QCOMPARE(p.clock().speed(), 0.25);
     const double t_slow = p.clock().time();
+    QElapsedTimer wall;
+    wall.start();
     p.play();
     QTest::qWait(400);
     p.tick();
-    QVERIFY(p.clock().time() - t_slow < 0.2);  // 0.4 s of wall time at a quarter speed
-    QVERIFY(p.clock().time() > t_slow);
+    // A quarter of the wall time that passed (at least 0.4 s, more on a busy host).
+    const double advanced = p.clock().time() - t_slow;
+    const double elapsed = static_cast<double>(wall.nsecsElapsed()) * 1e-9;
+    QVERIFY2(advanced >= 0.25 * 0.4 - 1e-3 && advanced <= 0.25 * elapsed + 1e-3,
+             qPrintable(QStringLiteral("%1 s in %2 s").arg(advanced).arg(elapsed)));
     // Paused, it stays.
     p.pause();
     const double t1 = p.clock().time();
