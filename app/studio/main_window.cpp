@@ -50,6 +50,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(motion_, &MotionController::busy_changed, busy_, &QWidget::setVisible);
   connect(motion_, &MotionController::library_changed, clips_dock_, &ClipBrowserDock::set_motion);
   connect(motion_, &MotionController::library_changed, this, [this](const LoadedMotionPtr& m) {
+    playback_->set_library_names(m ? m->clip_names : QStringList());
     if (!m) return;
     log_->info(tr("Motion library %1: %2 clips, %3 connections")
                    .arg(m->path)

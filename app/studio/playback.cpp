@@ -15,6 +15,12 @@ int Playback::current_clip() const {
   return k;
 }
 
+QString Playback::clip_name(int k) const {
+  if (k < 0 || k >= clips_.size()) return {};
+  const int clip = clips_[k];
+  return clip >= 0 && clip < library_names_.size() ? library_names_[clip] : QString();
+}
+
 std::vector<Eigen::Vector3d> Playback::world_positions() const {
   if (!path_) return {};
   std::vector<Eigen::Vector3d> positions(path_->num_joints());

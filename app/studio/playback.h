@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <QElapsedTimer>
 #include <QObject>
+#include <QStringList>
 #include <QTimer>
 #include <QVector>
 
@@ -28,6 +29,10 @@ class Playback : public QObject {
   // The clip of the path playing at the clock's time (index into clips()).
   int current_clip() const;
   const QVector<int>& clips() const { return clips_; }
+  // The library's name of the path's clip k (empty when unknown).
+  QString clip_name(int k) const;
+  // The names of the library's clips, which clips() index.
+  void set_library_names(const QStringList& names) { library_names_ = names; }
 
   // World joint positions at the clock's time (empty with no path).
   std::vector<Eigen::Vector3d> world_positions() const;
@@ -52,6 +57,7 @@ class Playback : public QObject {
   ClipPathPtr path_;
   QVector<int> clips_;
   QString label_;
+  QStringList library_names_;
   PlaybackClock clock_;
   QElapsedTimer wall_;
   QTimer timer_;

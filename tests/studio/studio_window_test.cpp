@@ -78,6 +78,9 @@ class StudioWindowTest : public QObject {
     auto* overlay = w.viewport()->findChild<QLabel*>(QStringLiteral("StateOverlay"));
     QVERIFY(overlay && overlay->isVisible());
     QVERIFY(overlay->text().contains(QStringLiteral("cell (")));
+    const Playback& p = *w.playback();
+    QVERIFY(!p.clip_name(p.current_clip()).isEmpty());
+    QVERIFY(overlay->text().contains(p.clip_name(p.current_clip())));
     w.viewport()->set_show_state(false);
     QVERIFY(!overlay->isVisible());
   }
