@@ -73,7 +73,7 @@ Score map_score(const ScenarioMdp& m, const std::string& style) {
     score -= 1.5 * phi[3] + (clip.tags.stand ? 1.0 : 0.0);  // sidesteps, standing still
     if (style == "normal") score -= 3 * phi[5] + 1.0 * phi[6] + 20 * phi[4];
     if (style == "playful") score += 12 * phi[2] - (phi[4] > 0 && phi[2] == 0 ? 3 : 0);
-    if (style == "watchful") score += 2 * phi[7] - 2 * phi[5] - 20 * phi[4];
+    if (style == "watchful") score += 5 * phi[7] - 2 * phi[5] - 20 * phi[4];
     return score;
   };
 }

@@ -207,3 +207,38 @@ TEST_CASE("shipped navigation styles keep their signatures", "[scenario]") {
 }
 
 }  // namespace
+
+namespace {
+
+// A shipped map style played on the small test map (no example came from it).
+json play_map(const std::string& style, int start) {
+  testing::TempDir dir;
+  const std::string env = dir.file("small_map.json");
+  REQUIRE(save_environment(testing::small_map(), env).ok());
+  const Run r = run({"scenario", "play", "--environment", env, "--style-file",
+                     kAssets + "/styles/map_" + style + ".style.json", "--start",
+                     std::to_string(start), "--steps", "80", "--out", dir.file("t.bvh")});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  return json::parse(r.out);
+}
+
+TEST_CASE("shipped map styles keep their signatures on a map they were not trained on",
+          "[scenario]") {
+  double jumps[3] = {0, 0, 0};
+  const char* styles[3] = {"normal", "playful", "watchful"};
+  for (int start : {0, 1}) {
+    for (int k = 0; k < 3; ++k) {
+      INFO(styles[k] << " from start " << start);
+      const json j = play_map(styles[k], start);
+      CHECK(j["goal_reached"] == true);
+      jumps[k] += j["feature_totals"][2].get<double>();
+    }
+  }
+  CHECK(jumps[0] == 0);        // the normal style goes around
+  CHECK(jumps[1] > jumps[0]);  // the playful one jumps over
+  // Not yet: the learned watchful style does not face obstacles more than the normal one here
+  // (its policy on this map is the normal one's); see docs/scenarios.md.
+}
+
+}  // namespace
