@@ -11,6 +11,7 @@
 #include "core/mdp/mdp_json.h"
 #include "core/motion/graph/motion_library.h"
 #include "core/scenario/environment_json.h"
+#include "core/scenario/examples.h"
 #include "tests/core/mdp/temp_dir.h"
 #include "tests/core/scenario/scenario_test_util.h"
 
@@ -239,6 +240,36 @@ TEST_CASE("shipped map styles keep their signatures on a map they were not train
   CHECK(jumps[1] > jumps[0]);  // the playful one jumps over
   // Not yet: the learned watchful style does not face obstacles more than the normal one here
   // (its policy on this map is the normal one's); see docs/scenarios.md.
+}
+
+}  // namespace
+
+namespace {
+
+TEST_CASE("scenario examples: remakes examples and weights that load and replay", "[scenario]") {
+  testing::TempDir dir;
+  const Run r = run({"scenario", "examples", "--scenario", "navigation", "--out",
+                     dir.path().string(), "--max-iter", "3"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const std::vector<json> styles = lines(r.out);
+  REQUIRE(styles.size() == 3);
+  for (const json& s : styles) {
+    CHECK(s["examples"] == 6);
+    CHECK(s["iterations"].get<int>() <= 3);
+    Result<ExampleSet> set = load_examples(s["examples_file"]);
+    REQUIRE(set.ok());
+    CHECK(set->style == s["style"]);
+    const Run learn = run({"learn", "--environment", kAssets + "/environments/navigation.json",
+                           "--examples", s["examples_file"], "--max-iter", "1"});
+    CHECK(learn.code == 0);
+    CHECK(std::filesystem::exists(s["style_file"].get<std::string>()));
+  }
+  const Run bad =
+      run({"scenario", "examples", "--scenario", "floor", "--out", dir.path().string()});
+  CHECK(bad.code == 1);
+  CHECK(bad.err ==
+        "styleirl scenario examples: --scenario must be navigation or map, got 'floor'\n");
 }
 
 }  // namespace
