@@ -11,6 +11,7 @@
 #include "core/mdp/mdp_json.h"
 #include "core/motion/graph/motion_library.h"
 #include "core/scenario/environment_json.h"
+#include "core/scenario/examples.h"
 #include "tests/core/mdp/temp_dir.h"
 #include "tests/core/scenario/scenario_test_util.h"
 
@@ -204,6 +205,71 @@ TEST_CASE("shipped navigation styles keep their signatures", "[scenario]") {
     CHECK(fast.second > walk.second);
     CHECK(fast.second > back.second);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// A shipped map style played on the small test map (no example came from it).
+json play_map(const std::string& style, int start) {
+  testing::TempDir dir;
+  const std::string env = dir.file("small_map.json");
+  REQUIRE(save_environment(testing::small_map(), env).ok());
+  const Run r = run({"scenario", "play", "--environment", env, "--style-file",
+                     kAssets + "/styles/map_" + style + ".style.json", "--start",
+                     std::to_string(start), "--steps", "80", "--out", dir.file("t.bvh")});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  return json::parse(r.out);
+}
+
+TEST_CASE("shipped map styles keep their signatures on a map they were not trained on",
+          "[scenario]") {
+  double jumps[3] = {0, 0, 0};
+  const char* styles[3] = {"normal", "playful", "watchful"};
+  for (int start : {0, 1}) {
+    for (int k = 0; k < 3; ++k) {
+      INFO(styles[k] << " from start " << start);
+      const json j = play_map(styles[k], start);
+      CHECK(j["goal_reached"] == true);
+      jumps[k] += j["feature_totals"][2].get<double>();
+    }
+  }
+  CHECK(jumps[0] == 0);        // the normal style goes around
+  CHECK(jumps[1] > jumps[0]);  // the playful one jumps over
+  // Not yet: the learned watchful style does not face obstacles more than the normal one here
+  // (its policy on this map is the normal one's); see docs/scenarios.md.
+}
+
+}  // namespace
+
+namespace {
+
+TEST_CASE("scenario examples: remakes examples and weights that load and replay", "[scenario]") {
+  testing::TempDir dir;
+  const Run r = run({"scenario", "examples", "--scenario", "navigation", "--out",
+                     dir.path().string(), "--max-iter", "3"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const std::vector<json> styles = lines(r.out);
+  REQUIRE(styles.size() == 3);
+  for (const json& s : styles) {
+    CHECK(s["examples"] == 6);
+    CHECK(s["iterations"].get<int>() <= 3);
+    Result<ExampleSet> set = load_examples(s["examples_file"]);
+    REQUIRE(set.ok());
+    CHECK(set->style == s["style"]);
+    const Run learn = run({"learn", "--environment", kAssets + "/environments/navigation.json",
+                           "--examples", s["examples_file"], "--max-iter", "1"});
+    CHECK(learn.code == 0);
+    CHECK(std::filesystem::exists(s["style_file"].get<std::string>()));
+  }
+  const Run bad =
+      run({"scenario", "examples", "--scenario", "floor", "--out", dir.path().string()});
+  CHECK(bad.code == 1);
+  CHECK(bad.err ==
+        "styleirl scenario examples: --scenario must be navigation or map, got 'floor'\n");
 }
 
 }  // namespace
