@@ -169,6 +169,27 @@ target_compile_definitions(styleirl_studio_tests PRIVATE STYLEIRL_SOURCE_DIR="${
 styleirl_warnings(styleirl_studio_tests)
 catch_discover_tests(styleirl_studio_tests TEST_PREFIX "studio: " PROPERTIES LABELS studio)
 
+# The studio's input sources and recording journal (app/studio/input): the gamepad through SDL's
+# virtual joystick, the keyboard, input scripts, and a journal writer killed with SIGKILL. No
+# display needed.
+add_executable(styleirl_journal_writer_helper studio/input/journal_writer_helper.cpp)
+target_link_libraries(styleirl_journal_writer_helper PRIVATE styleirl_studio_input)
+styleirl_warnings(styleirl_journal_writer_helper)
+add_executable(styleirl_studio_input_tests
+  studio/input/gamepad_source_test.cpp
+  studio/input/keyboard_source_test.cpp
+  studio/input/recording_journal_test.cpp
+  studio/input/script_source_test.cpp
+)
+find_package(SDL2 REQUIRED)
+target_link_libraries(styleirl_studio_input_tests PRIVATE styleirl_studio_input SDL2::SDL2
+                      styleirl_catch_main)
+target_compile_definitions(styleirl_studio_input_tests PRIVATE
+  STYLEIRL_JOURNAL_HELPER="$<TARGET_FILE:styleirl_journal_writer_helper>")
+add_dependencies(styleirl_studio_input_tests styleirl_journal_writer_helper)
+styleirl_warnings(styleirl_studio_input_tests)
+catch_discover_tests(styleirl_studio_input_tests TEST_PREFIX "studio: " PROPERTIES LABELS studio)
+
 add_executable(styleirl_studio_gui_tests studio/studio_gui_test.cpp)
 set_target_properties(styleirl_studio_gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(styleirl_studio_gui_tests PRIVATE styleirl_studio_lib Qt6::Test)
