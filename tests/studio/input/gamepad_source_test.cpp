@@ -133,7 +133,7 @@ TEST_CASE("gamepad: the default mapping gives jump, stop, run and record", "[inp
   pad.poll(0);
 }
 
-TEST_CASE("gamepad: the last pad touched is used; unplugging it reports disconnected",
+TEST_CASE("gamepad: the last pad touched is used, unplugging it reports disconnected",
           "[input][gamepad]") {
   auto source = GamepadSource::open();
   REQUIRE(source.ok());

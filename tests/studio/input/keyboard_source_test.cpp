@@ -54,7 +54,7 @@ TEST_CASE("keyboard: two keys give a unit diagonal, opposite keys cancel", "[inp
   CHECK(keys.state().x == 0.0f);
 }
 
-TEST_CASE("keyboard: Shift runs, Space jumps, R records; other keys are not consumed",
+TEST_CASE("keyboard: Shift runs, Space jumps, R records, other keys are not consumed",
           "[input][keyboard]") {
   KeyboardSource keys;
   CHECK(press(keys, Qt::Key_Shift));
