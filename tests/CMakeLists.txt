@@ -177,6 +177,7 @@ target_link_libraries(styleirl_journal_writer_helper PRIVATE styleirl_studio_inp
 styleirl_warnings(styleirl_journal_writer_helper)
 add_executable(styleirl_studio_input_tests
   studio/input/gamepad_source_test.cpp
+  studio/input/input_mixer_test.cpp
   studio/input/keyboard_source_test.cpp
   studio/input/recording_journal_test.cpp
   studio/input/script_source_test.cpp

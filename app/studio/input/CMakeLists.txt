@@ -4,6 +4,7 @@
 find_package(SDL2 REQUIRED)
 add_library(styleirl_studio_input STATIC
   gamepad_source.cpp
+  input_mixer.cpp
   input_state.cpp
   keyboard_source.cpp
   recording_journal.cpp

@@ -1,5 +1,6 @@
 #include "app/studio/input/script_source.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -126,11 +127,10 @@ Result<ScriptSource> ScriptSource::load(const std::string& path) {
 }
 
 void ScriptSource::poll(double seconds) {
-  current_ = InputState{};
-  for (const ScriptEntry& entry : entries_) {
-    if (entry.time > seconds) break;
-    current_ = entry.state;
-  }
+  // The last entry at or before `seconds`, if any.
+  const auto after = std::upper_bound(entries_.begin(), entries_.end(), seconds,
+                                      [](double t, const ScriptEntry& e) { return t < e.time; });
+  current_ = after == entries_.begin() ? InputState{} : std::prev(after)->state;
 }
 
 }  // namespace styleirl::studio
