@@ -2,6 +2,7 @@
 // default button mapping read with the dead zone applied, the last pad touched is the one used,
 // and an unplugged pad reports disconnected.
 #include <SDL.h>
+#include <signal.h>
 
 #include <catch2/catch.hpp>
 #include <string>
@@ -176,4 +177,28 @@ TEST_CASE("gamepad: the last pad touched is used, unplugging it reports disconne
   CHECK(pad.description() == "Third pad");
   unplugPad(third);
   pad.poll(0);
+}
+
+TEST_CASE("gamepad: SDL starts only the game-controller subsystem and takes no signals",
+          "[input][gamepad]") {
+  // SDL leaves a signal alone when a handler is already set (Catch2 sets some), so the default
+  // handlers go in for the check and the test's own come back after it.
+  struct sigaction dfl = {};
+  struct sigaction catch_int = {};
+  struct sigaction catch_term = {};
+  struct sigaction after_int = {};
+  struct sigaction after_term = {};
+  dfl.sa_handler = SIG_DFL;
+  REQUIRE(sigaction(SIGINT, &dfl, &catch_int) == 0);
+  REQUIRE(sigaction(SIGTERM, &dfl, &catch_term) == 0);
+  auto source = GamepadSource::open();
+  sigaction(SIGINT, &catch_int, &after_int);
+  sigaction(SIGTERM, &catch_term, &after_term);
+  REQUIRE(source.ok());
+  CHECK(SDL_WasInit(SDL_INIT_GAMECONTROLLER) == SDL_INIT_GAMECONTROLLER);
+  CHECK(SDL_WasInit(SDL_INIT_VIDEO | SDL_INIT_AUDIO | SDL_INIT_HAPTIC | SDL_INIT_SENSOR) == 0);
+  CHECK(after_int.sa_handler == SIG_DFL);
+  CHECK(after_term.sa_handler == SIG_DFL);
+  source->reset();  // closing it shuts the subsystem down again
+  CHECK(SDL_WasInit(SDL_INIT_GAMECONTROLLER) == 0);
 }
