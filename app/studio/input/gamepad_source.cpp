@@ -3,6 +3,7 @@
 #include <SDL.h>
 
 #include <algorithm>
+#include <string>
 
 namespace styleirl::studio {
 
@@ -34,6 +35,10 @@ bool stickPastDeadZone(const SDL_ControllerAxisEvent& event, float dead_zone) {
 }  // namespace
 
 Result<std::unique_ptr<GamepadSource>> GamepadSource::open(GamepadOptions options) {
+  if (!(options.dead_zone >= 0.0f && options.dead_zone < 1.0f)) {
+    return Error{"the gamepad dead zone must be at least 0 and below 1, not " +
+                 std::to_string(options.dead_zone)};
+  }
   SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
   SDL_SetHint(SDL_HINT_JOYSTICK_ALLOW_BACKGROUND_EVENTS, "1");
   if (SDL_InitSubSystem(SDL_INIT_GAMECONTROLLER) != 0) {

@@ -29,7 +29,7 @@ struct GamepadOptions {
 class GamepadSource final : public InputSource {
  public:
   // Fails with SDL's message when the subsystem cannot start (the studio then offers keyboard
-  // only). Pads already plugged in are opened at once.
+  // only), or naming a dead zone outside [0, 1). Pads already plugged in are opened at once.
   static Result<std::unique_ptr<GamepadSource>> open(GamepadOptions options = {});
   ~GamepadSource() override;
   GamepadSource(const GamepadSource&) = delete;

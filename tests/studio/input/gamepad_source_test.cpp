@@ -5,6 +5,7 @@
 #include <signal.h>
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <string>
 
 #include "app/studio/input/gamepad_source.h"
@@ -201,4 +202,14 @@ TEST_CASE("gamepad: SDL starts only the game-controller subsystem and takes no s
   CHECK(after_term.sa_handler == SIG_DFL);
   source->reset();  // closing it shuts the subsystem down again
   CHECK(SDL_WasInit(SDL_INIT_GAMECONTROLLER) == 0);
+}
+
+TEST_CASE("gamepad: a dead zone outside [0, 1) is refused by name", "[input][gamepad]") {
+  for (float bad : {-0.1f, 1.0f, 2.0f, std::nanf("")}) {
+    auto source = GamepadSource::open({bad});
+    REQUIRE_FALSE(source.ok());
+    CHECK(source.error().rfind("the gamepad dead zone must be at least 0 and below 1, not ", 0) ==
+          0);
+  }
+  CHECK(GamepadSource::open({0.0f}).ok());
 }

@@ -35,6 +35,17 @@ TEST_CASE("journal: steps written are read back in order", "[input][journal]") {
   CHECK_FALSE(JournalWriter::create(folder, "a\nb").ok());
 }
 
+TEST_CASE("journal: a recovery folder that cannot be made is named", "[input][journal]") {
+  QTemporaryDir dir;
+  const QString file = dir.filePath(QStringLiteral("plain-file"));
+  QFile plain(file);
+  REQUIRE(plain.open(QIODevice::WriteOnly));
+  plain.close();
+  auto writer = JournalWriter::create(file + QStringLiteral("/recovery"), "h");
+  REQUIRE_FALSE(writer.ok());
+  CHECK(writer.error() == "cannot make the recovery folder " + file.toStdString() + "/recovery");
+}
+
 TEST_CASE("journal: a line cut mid-way is dropped, every complete line kept", "[input][journal]") {
   QTemporaryDir dir;
   QString path;
