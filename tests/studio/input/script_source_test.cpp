@@ -1,7 +1,7 @@
 // The input script (--input-script FILE): the documented format drives the documented values at
 // their times, and every bad file gives one message naming its line.
+#include <QTemporaryDir>
 #include <catch2/catch.hpp>
-#include <filesystem>
 #include <fstream>
 
 #include "app/studio/input/script_source.h"
@@ -11,10 +11,13 @@ using styleirl::studio::ScriptSource;
 
 namespace {
 
-std::string writeScript(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("styleirl_input_" + name);
+// Writes `text` to a file `name` in `dir` (a fresh temporary folder, so parallel runs never share
+// it).
+std::string writeScript(const QTemporaryDir& dir, const std::string& name,
+                        const std::string& text) {
+  const std::string path = dir.filePath(QString::fromStdString(name)).toStdString();
   std::ofstream(path, std::ios::binary) << text;
-  return path.string();
+  return path;
 }
 
 std::string errorOf(const std::string& text) {
@@ -26,7 +29,9 @@ std::string errorOf(const std::string& text) {
 }  // namespace
 
 TEST_CASE("script: a file drives its values from each line's time on", "[input][script]") {
-  const std::string path = writeScript("drive.txt",
+  const QTemporaryDir dir;
+  REQUIRE(dir.isValid());
+  const std::string path = writeScript(dir, "drive.txt",
                                        "# forward, then right and running\n"
                                        "\n"
                                        "0.5   dir=0,1 speed=0.5\n"
@@ -89,7 +94,8 @@ TEST_CASE("script: an empty, missing or unreadable file is named", "[input][scri
   auto missing = ScriptSource::load("/nonexistent/script.txt");
   REQUIRE_FALSE(missing.ok());
   CHECK(missing.error() == "/nonexistent/script.txt: cannot open the input script");
-  const std::string folder = std::filesystem::temp_directory_path().string();
+  const QTemporaryDir temporary;
+  const std::string folder = temporary.path().toStdString();
   auto dir = ScriptSource::load(folder);
   REQUIRE_FALSE(dir.ok());
   CHECK(dir.error() == folder + ": is a folder, not an input script");
