@@ -178,6 +178,7 @@ styleirl_warnings(styleirl_journal_writer_helper)
 add_executable(styleirl_studio_input_tests
   studio/input/gamepad_source_test.cpp
   studio/input/input_mixer_test.cpp
+  studio/input/input_poller_test.cpp
   studio/input/keyboard_source_test.cpp
   studio/input/recording_journal_test.cpp
   studio/input/script_source_test.cpp

@@ -204,7 +204,7 @@ TEST_CASE("gamepad: SDL starts only the game-controller subsystem and takes no s
   CHECK(SDL_WasInit(SDL_INIT_GAMECONTROLLER) == 0);
 }
 
-TEST_CASE("gamepad: a dead zone outside [0, 1) is refused by name", "[input][gamepad]") {
+TEST_CASE("gamepad: a dead zone below 0 or from 1 up is refused by name", "[input][gamepad]") {
   for (float bad : {-0.1f, 1.0f, 2.0f, std::nanf("")}) {
     auto source = GamepadSource::open({bad});
     REQUIRE_FALSE(source.ok());
