@@ -130,7 +130,7 @@ TEST_CASE("bad command lines get one clear line and a non-zero exit", "[cli]") {
       {{"motion"}, 2, "styleirl motion: name a subcommand (info, graph, starter, bench, play"},
       {{"motion", "--units", "m"}, 2, "styleirl motion: name a subcommand"},
       {{"motion", "frob"}, 2, "styleirl motion: unknown subcommand 'frob' (info, graph,"},
-      {{"bench"}, 2, "styleirl bench: name a subcommand (solve, learn)"},
+      {{"bench"}, 2, "styleirl bench: name a subcommand (solve, load, learn, grid)"},
       {{"solve", "--mdp", kMdp, "--weights", "1e308,1e308,1e308"},
        1,
        "--weights: the value of state 0 overflows a double"},
@@ -207,7 +207,7 @@ TEST_CASE("a failed write of the output is a failure with one line", "[cli]") {
   }
 }
 
-TEST_CASE("--out may not name an input, by any path", "[cli]") {
+TEST_CASE("an --out that names an input is refused, by any path", "[cli]") {
   TempDir tmp;
   const fs::path mdp = tmp.path / "m.json", demos = tmp.path / "d.json";
   fs::copy_file(kMdp, mdp);
@@ -233,7 +233,7 @@ TEST_CASE("--out may not name an input, by any path", "[cli]") {
   CHECK(read_file(demos) == read_file(kDemos));
 }
 
-TEST_CASE("--help documents every command", "[cli]") {
+TEST_CASE("the --help text documents every command", "[cli]") {
   Run r = run({"--help"});
   REQUIRE(r.code == 0);
   for (const char* word : {"solve", "mu", "bench solve", "demo", "example"}) {

@@ -79,8 +79,7 @@ TEST_CASE("convert refuses to overwrite its input and names a bad --to", "[cli][
   std::filesystem::create_symlink(copy, link);
   Run same = run({"convert", "--mdp", copy, "--out", link});
   CHECK(same.code == 1);
-  CHECK(same.err ==
-        "styleirl convert: --out names the input file " + copy + "; write to another file\n");
+  CHECK(same.err.find("--out " + link + " is the input " + copy) != std::string::npos);
   CHECK(styleirl::testing::read_file(copy) == styleirl::testing::read_file(kMdp));
   Run to = run({"convert", "--mdp", copy, "--out", dir.file("x"), "--to", "xml"});
   CHECK(to.code == 2);

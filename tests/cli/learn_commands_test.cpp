@@ -118,7 +118,7 @@ TEST_CASE("learn --algo auto picks by the feature count and says so", "[cli][lea
   CHECK(j["algo"] == "convex");
   CHECK(j["note"].get<std::string>().find("auto picked convex: 3 features") == 0);
   Run bad = run({"learn", "--mdp", kMdp, "--demos", kDemos, "--algo", "best"});
-  CHECK(bad.code == 1);
+  CHECK(bad.code == 2);  // bad usage: the arguments alone show it
   CHECK(bad.err.find("or auto") != std::string::npos);
 }
 

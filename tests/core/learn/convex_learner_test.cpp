@@ -563,7 +563,8 @@ TEST_CASE("Convex AL stops before a hull step past the facet limit, with its bes
   CHECK(l->result().distance == best);
 }
 
-TEST_CASE("--algo auto's rule: Convex AL up to kConvexMaxFeatures, projection beyond", "[learn]") {
+TEST_CASE("the rule of --algo auto: Convex AL up to kConvexMaxFeatures, projection beyond",
+          "[learn]") {
   CHECK(recommended_algorithm(3).algorithm == Algorithm::kConvex);
   CHECK(recommended_algorithm(kConvexMaxFeatures).algorithm == Algorithm::kConvex);
   const AlgorithmChoice big = recommended_algorithm(64);
