@@ -65,7 +65,7 @@ styleirl_core_module(styleirl_motion_io
 styleirl_core_module(styleirl_motion_graph
   SOURCES motion/graph/segmentation.cpp motion/graph/take_analysis.cpp
           motion/graph/clip_tags.cpp motion/graph/motion_graph.cpp
-          motion/graph/motion_library.cpp motion/graph/gait_figures.cpp
+          motion/graph/motion_library.cpp
   DEPS styleirl_motion_io)
 
 styleirl_core_module(styleirl_motion_playback
@@ -74,8 +74,7 @@ styleirl_core_module(styleirl_motion_playback
   DEPS styleirl_motion_base)
 
 styleirl_core_module(styleirl_motion_generator
-  SOURCES motion/generator/procedural_gait.cpp motion/generator/gait_pose.cpp
-          motion/generator/starter_library.cpp
+  SOURCES motion/generator/procedural_gait.cpp motion/generator/starter_library.cpp
   DEPS styleirl_motion_io)
 
 add_library(styleirl_motion INTERFACE)

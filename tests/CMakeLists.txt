@@ -103,7 +103,6 @@ add_executable(styleirl_motion_tests
   core/motion/graph/motion_graph_test.cpp
   core/motion/io/corruption_test.cpp
   core/motion/generator/starter_library_test.cpp
-  core/motion/generator/starter_gait_test.cpp
   core/motion/playback/clip_warp_test.cpp
   core/motion/base/two_bone_ik_test.cpp
   core/motion/playback/transition_test.cpp

@@ -34,8 +34,6 @@ target_sources(styleirl_cli PRIVATE
   motion_bench_command.cpp
   motion_play_command.cpp
   motion_import_command.cpp
-  motion_gait_command.cpp
-  stick_figure_png.cpp
 )
 # End of motion.
 

@@ -90,7 +90,7 @@ const std::vector<Command>& commands() {
        "cut into step clips, build the motion graph: {\"clips\", \"edges\", \"components\", ...}",
        run_motion_graph},
       {{"motion", "starter"},
-       "motion starter [--out DIR] [--figures]",
+       "motion starter [--out DIR]",
        "write the bundled procedural clip library (default: assets/motions/)",
        run_motion_starter},
       {{"motion", "bench"},
@@ -128,11 +128,6 @@ const std::vector<Command>& commands() {
        "remake the bundled styles' examples with their scripted controllers and learn their "
        "weights (default: assets/styles/)",
        run_scenario_examples},
-      {{"motion", "gait"},
-       "motion gait FILE... [--sketch FILE.png] [--first F] [--step N] [--count N] ...",
-       "per file, one JSON line of gait figures (knee, pelvis, feet, speeds); --sketch draws "
-       "stick figures of the first file",
-       run_motion_gait},
   };
   return list;
 }

@@ -28,7 +28,6 @@ Status run_motion_starter(const std::vector<std::string>& args, std::ostream& ou
 Status run_motion_bench(const std::vector<std::string>& args, std::ostream& out);
 Status run_motion_play(const std::vector<std::string>& args, std::ostream& out);
 Status run_motion_import(const std::vector<std::string>& args, std::ostream& out);
-Status run_motion_gait(const std::vector<std::string>& args, std::ostream& out);
 // Learners: learn_command.cpp, compare_command.cpp, bench_learn_command.cpp.
 Status run_learn(const std::vector<std::string>& args, std::ostream& out);
 Status run_compare(const std::vector<std::string>& args, std::ostream& out);

@@ -1,7 +1,6 @@
 // `styleirl motion graph FILES_OR_DIRS... [--out FILE] [--mirror]`: import, segment and tag the
 // motion (with --mirror, every take also mirrored left for right), build the motion graph and
-// print a summary with, for each clip left out of the largest component, its nearest match
-// each way and that distance; --out also writes every clip and edge.
+// print a one-line summary; --out also writes every clip and edge.
 
 #include <chrono>
 #include <fstream>
@@ -39,27 +38,6 @@ void write_summary(std::ostream& s, const MotionLibrary& lib, const MotionGraph&
   s << "}, \"errors\": [";
   for (size_t i = 0; i < lib.errors.size(); ++i) s << (i ? ", " : "") << json_string(lib.errors[i]);
   s << "], \"seconds\": " << json_number(seconds);
-}
-
-// For each clip outside the largest component: its nearest match each way (motion_graph.h).
-void write_left_out(std::ostream& s, const MotionLibrary& lib, const MotionGraph& g) {
-  s << ", \"left_out\": [";
-  const std::vector<LeftOut> left = explain_left_out(g, lib.poses);
-  const auto name = [&](int k) {
-    if (k < 0) return std::string("null");
-    const LibraryClip& c = lib.clips[k];
-    return json_string(lib.takes[c.take].source + " " + std::to_string(c.range.first) + "-" +
-                       std::to_string(c.range.last));
-  };
-  for (size_t i = 0; i < left.size(); ++i) {
-    const LeftOut& l = left[i];
-    s << (i ? ",\n  " : "\n  ") << "{\"id\": " << l.clip << ", \"clip\": " << name(l.clip)
-      << ", \"label\": " << json_string(lib.clips[l.clip].tags.label())
-      << ", \"nearest_next\": " << name(l.nearest_next) << ", \"next_m\": " << json_number(l.next_m)
-      << ", \"nearest_previous\": " << name(l.nearest_previous)
-      << ", \"previous_m\": " << json_number(l.previous_m) << "}";
-  }
-  s << "]";
 }
 
 void write_details(std::ostream& s, const MotionLibrary& lib, const MotionGraph& g) {
@@ -120,14 +98,12 @@ Status run_motion_graph(const std::vector<std::string>& args, std::ostream& out)
 
   out << "{";
   write_summary(out, lib, graph, loaded->num_files, graph_params->threshold_m, seconds);
-  write_left_out(out, lib, graph);
   out << "}\n";
   if (out_path->has_value()) {
     std::ofstream file(**out_path);
     if (!file) return Error{"cannot write " + **out_path};
     file << "{";
     write_summary(file, lib, graph, loaded->num_files, graph_params->threshold_m, seconds);
-    write_left_out(file, lib, graph);
     write_details(file, lib, graph);
     file << "}\n";
     file.close();

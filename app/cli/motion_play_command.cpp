@@ -132,10 +132,6 @@ Status run_motion_play(const std::vector<std::string>& args, std::ostream& out) 
   out << "], \"stances\": " << after.runs
       << ", \"foot_slide_before_m\": " << json_number(before.max_m)
       << ", \"foot_slide_after_m\": " << json_number(after.max_m)
-      << ", \"toe_slide_added_before_m\": " << json_number(before.toe_added_m)
-      << ", \"toe_slide_added_m\": " << json_number(after.toe_added_m)
-      << ", \"foot_yaw_added_before_deg\": " << json_number(before.yaw_added_deg)
-      << ", \"foot_yaw_added_deg\": " << json_number(after.yaw_added_deg)
       << ", \"cleaned\": " << (params.clean_feet ? "true" : "false")
       << ", \"max_root_drop_m\": " << json_number(played->cleanup().max_root_drop_m)
       << ", \"warnings\": [";

@@ -1,31 +1,19 @@
-// `styleirl motion starter [--out DIR] [--figures]`: writes the bundled starter library of
-// procedural clips (core/motion/starter_library.h), by default into the checkout's assets/motions/;
-// --figures prints each clip's gait figures instead (motion gait's, one JSON line a clip).
+// `styleirl motion starter [--out DIR]`: writes the bundled starter library of procedural
+// clips (core/motion/starter_library.h), by default into the checkout's assets/motions/.
 
 #include <filesystem>
 #include <set>
 
 #include "app/cli/cli.h"
-#include "app/cli/gait_json.h"
 #include "app/cli/json_output.h"
 #include "app/cli/options.h"
 #include "core/motion/generator/starter_library.h"
-#include "core/motion/graph/gait_figures.h"
 
 namespace styleirl::cli {
 
 Status run_motion_starter(const std::vector<std::string>& args, std::ostream& out) {
-  Result<Options> o = Options::parse(args, {"out"}, {"figures"});
+  Result<Options> o = Options::parse(args, {"out"});
   if (!o) return Error{o.error()};
-  if (o->flag("figures")) {
-    // Each clip's gait figures, a steady gait's measured over three of its cycles.
-    for (GaitSpec spec : starter_clip_specs()) {
-      if (spec.kind == GaitKind::kCycle && !spec.bell) spec.cycles *= 3;
-      const Motion m = make_gait_clip(spec, kStarterFps);
-      print_gait_figures(out, spec.name, measure_gait(m, analyze_take(m)));
-    }
-    return {};
-  }
   Result<std::optional<std::string>> dir_option = o->single("out");
   if (!dir_option) return Error{dir_option.error()};
   const std::string dir = dir_option->value_or(STYLEIRL_ASSETS_DIR "/motions");

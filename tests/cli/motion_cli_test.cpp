@@ -185,10 +185,8 @@ TEST_CASE("motion play writes a path of clips as one BVH take, its feet planted"
   const json j = json::parse(r.out);
   CHECK(j["out"] == out);
   CHECK(j["clips"] == 7);
-  // Clip lengths: the stands 30 frames each, walk_start cut at the heel strike into 15 + 17,
-  // the walk 16 + 16; the last clip's end frame closes the take.
-  CHECK(j["frames"] == 30 + 30 + 15 + 17 + 16 + 16 + 15 + 1);
-  CHECK(j["seconds"].get<double>() == Approx(139 / 30.0));
+  CHECK(j["frames"] == 30 + 30 + 16 + 16 + 16 + 16 + 16 + 1);
+  CHECK(j["seconds"].get<double>() == Approx(140 / 30.0));
   REQUIRE(j["transitions"].size() == 6);
   CHECK(j["transitions"][1]["edge"] == true);
   CHECK(j["transitions"][1]["blend_frames"] == 6);
@@ -200,7 +198,7 @@ TEST_CASE("motion play writes a path of clips as one BVH take, its feet planted"
   // The take reads back with every frame.
   Run info = run({"motion", "info", out});
   REQUIRE(info.code == 0);
-  CHECK(json::parse(info.out)["frames"] == 140);
+  CHECK(json::parse(info.out)["frames"] == 141);
   // Without the cleanup the feet slide as before.
   Run raw = play({"--path", "0,1,2,3,4,5,2", "--no-cleanup"});
   REQUIRE(raw.code == 0);

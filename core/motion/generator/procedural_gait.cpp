@@ -1,22 +1,90 @@
 #include "core/motion/generator/procedural_gait.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
-#include <functional>
 #include <numbers>
-#include <span>
 
-#include "core/motion/base/mirror.h"
 #include "core/motion/base/motion_math.h"
-#include "core/motion/base/root_motion.h"
-#include "core/motion/generator/gait_pose.h"
+#include "core/motion/base/two_bone_ik.h"
 
 namespace styleirl {
 
 namespace {
 
-using namespace gait;  // the generator's private rig and pose state
+constexpr double kPi = std::numbers::pi;
+constexpr double kStandHeight = 0.97;   // hips above the floor when standing
+constexpr double kAnkleHeight = 0.065;  // a planted ankle above the floor
+constexpr double kStandElbow = 0.2;
+constexpr double kStandLean = 0.04;
+
+double lerp(double a, double b, double s) { return a + (b - a) * s; }
+
+Eigen::Quaterniond pitch(double a) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()));
+}
+Eigen::Quaterniond axis_y(double a) { return yaw_rotation(a); }
+Eigen::Quaterniond axis_z(double a) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()));
+}
+
+// Facing and left directions on the ground for heading theta (root_motion.h's convention).
+Eigen::Vector3d facing(double theta) { return {std::sin(theta), 0, std::cos(theta)}; }
+Eigen::Vector3d left_of(double theta) { return {std::cos(theta), 0, -std::sin(theta)}; }
+
+// Joint indices of the starter skeleton; side 0 is left, 1 right.
+struct Rig {
+  int hips, spine, chest, neck, head;
+  int up_leg[2], leg[2], foot[2], toe[2], collar[2], arm[2], forearm[2], hand[2];
+  double thigh, shin;      // bone lengths
+  Eigen::Vector3d hip[2];  // UpLeg offsets from the hips
+};
+
+Rig make_rig(const Skeleton& s) {
+  Rig r{};
+  r.hips = s.find("Hips");
+  r.spine = s.find("Spine");
+  r.chest = s.find("Chest");
+  r.neck = s.find("Neck");
+  r.head = s.find("Head");
+  const char* sides[2] = {"Left", "Right"};
+  for (int k = 0; k < 2; ++k) {
+    const std::string p = sides[k];
+    r.up_leg[k] = s.find(p + "UpLeg");
+    r.leg[k] = s.find(p + "Leg");
+    r.foot[k] = s.find(p + "Foot");
+    r.toe[k] = s.find(p + "ToeBase");
+    r.collar[k] = s.find(p + "Shoulder");
+    r.arm[k] = s.find(p + "Arm");
+    r.forearm[k] = s.find(p + "ForeArm");
+    r.hand[k] = s.find(p + "Hand");
+    r.hip[k] = s.offsets[r.up_leg[k]];
+  }
+  r.thigh = s.offsets[r.leg[0]].norm();
+  r.shin = s.offsets[r.foot[0]].norm();
+  return r;
+}
+
+// World rotation of a leg bone whose rest direction is -Y: +Y along the bone toward its
+// parent, +X the knee's hinge axis.
+Eigen::Quaterniond bone_frame(const Eigen::Vector3d& bone_dir, const Eigen::Vector3d& hinge) {
+  const Eigen::Vector3d y = -bone_dir.normalized();
+  const Eigen::Vector3d x = (hinge - hinge.dot(y) * y).normalized();
+  Eigen::Matrix3d m;
+  m.col(0) = x;
+  m.col(1) = y;
+  m.col(2) = x.cross(y);
+  return Eigen::Quaterniond(m).normalized();
+}
+
+// Two-bone IK (two_bone_ik.h): world rotations of thigh and shin that put the ankle at
+// `ankle` from the hip joint at `hip`, the knee toward `forward`.
+void leg_ik(const Rig& rig, const Eigen::Vector3d& hip, const Eigen::Vector3d& ankle,
+            const Eigen::Vector3d& forward, Eigen::Quaterniond& thigh, Eigen::Quaterniond& shin) {
+  const TwoBoneSolution s = solve_two_bone(hip, ankle, rig.thigh, rig.shin, forward);
+  const Eigen::Vector3d hinge = s.pole.cross(s.axis);
+  thigh = bone_frame(s.upper_dir, hinge);
+  shin = bone_frame((s.end - s.knee).normalized(), hinge);
+}
 
 // The root's ground path and heading for a locomotion spec, integrated on a fine grid that
 // reaches two cycles beyond both ends of the clip.
@@ -86,91 +154,74 @@ class Path {
   std::vector<Eigen::Vector2d> ground_;
 };
 
-// The foot as a rigid body that rolls: in a stance it strikes with the heel (toe up by the
-// heel-strike pitch), rolls flat about the heel, stays flat, then rises onto the ball of the
-// foot (toe joint) until lift-off; the swing carries it on a Hermite arc from the lift-off
-// pose (with its velocity) to the next heel strike.
-struct FootPose {
-  Eigen::Vector3d ankle = Eigen::Vector3d::Zero();
-  double heading = 0, pitch = 0, toe_bend = 0;
-};
-
-// Offsets from the ankle in the foot's own (forward, up) plane, in the flat foot.
-constexpr double kHeelBack = 0.05, kBallForward = 0.13, kBallDown = 0.055;
-
-// The vector (forward a, up u) in a foot of heading h pitched toe-up by p.
-Eigen::Vector3d foot_vector(double h, double p, double a, double u) {
-  return (a * std::cos(p) - u * std::sin(p)) * facing(h) +
-         Eigen::Vector3d(0, a * std::sin(p) + u * std::cos(p), 0);
+// How far the pelvis must drop below its standing height so a steady gait's legs reach their
+// plants at touch-down and lift-off (where the foot is furthest from the hip).
+double reach_drop(const GaitSpec& spec, const Rig& rig) {
+  if (spec.kind != GaitKind::kCycle) return 0;
+  const double speed = std::max(std::hypot(spec.forward_start, spec.lateral_start),
+                                std::hypot(spec.forward_end, spec.lateral_end));
+  const double half = speed * spec.duty * spec.cycle_s / 2;
+  const double reach = 0.97 * (rig.thigh + rig.shin);
+  const double bob_at_touch_down = (spec.run ? -1 : 1) * spec.bob * std::cos(2 * kPi * spec.duty);
+  const double highest = kAnkleHeight - rig.hip[0].y() +
+                         std::sqrt(std::max(0.0, reach * reach - half * half)) - bob_at_touch_down;
+  return std::max(0.0, kStandHeight - spec.crouch - highest);
 }
 
-struct FootStyle {
-  double strike = 0, rise = 0;            // heel-strike pitch and lift-off heel rise, radians
-  double flat_at = 0.15, heel_off = 0.5;  // stance fractions
+// Everything a frame's pose is made from.
+struct FrameState {
+  Eigen::Vector3d hips = Eigen::Vector3d::Zero();
+  double heading = 0;
+  double pelvis_yaw = 0, lean = kStandLean, chest_yaw = 0;
+  Eigen::Vector3d ankle[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  double foot_heading[2] = {0, 0};
+  double toe_lift[2] = {0, 0};  // foot pitch, radians (toe up)
+  double arm_swing[2] = {0, 0};
+  double elbow = kStandElbow;
+  double head_yaw = 0, head_pitch = 0;
 };
 
-FootStyle foot_style(const GaitSpec& spec, double intensity) {
-  FootStyle f;
-  f.strike = intensity * (spec.run ? 0.1 : 0.3);
-  f.rise = intensity * (spec.run ? 0.65 : 0.6);
-  f.heel_off = spec.run ? 0.3 : 0.45;
-  f.flat_at = spec.run ? 0.1 : 0.15;
-  return f;
-}
-
-// The stance pose at fraction s of the stance for a foot planted flat with its ankle at plant.
-FootPose stance_pose(const Eigen::Vector3d& plant, double h, const FootStyle& style, double s) {
-  FootPose p;
-  p.heading = h;
-  p.ankle = plant;
-  if (s < style.flat_at) {
-    p.pitch = style.strike * (1 - smoothstep(s / style.flat_at));
-    const Eigen::Vector3d heel = plant + foot_vector(h, 0, -kHeelBack, -kAnkleHeight);
-    p.ankle = heel - foot_vector(h, p.pitch, -kHeelBack, -kAnkleHeight);
-  } else if (s > style.heel_off) {
-    const double u = (s - style.heel_off) / (1 - style.heel_off);
-    p.pitch = -style.rise * u * u;
-    const Eigen::Vector3d ball = plant + foot_vector(h, 0, kBallForward, -kBallDown);
-    p.ankle = ball - foot_vector(h, p.pitch, kBallForward, -kBallDown);
-    p.toe_bend = p.pitch;  // the toes stay flat on the floor
+// Local rotations of all joints for a frame state.
+void pose_frame(const Rig& rig, const Skeleton& s, const FrameState& st,
+                std::span<Eigen::Quaterniond> q) {
+  for (Eigen::Quaterniond& r : q) r.setIdentity();
+  const Eigen::Quaterniond hips = yaw_rotation(st.heading + st.pelvis_yaw);
+  q[rig.hips] = hips;
+  q[rig.spine] = pitch(st.lean / 2);
+  q[rig.chest] = yaw_rotation(st.chest_yaw) * pitch(st.lean / 2);
+  // The neck undoes the trunk's turn and lean so the head looks along heading + head_yaw.
+  q[rig.neck] = yaw_rotation(-st.pelvis_yaw - st.chest_yaw) * pitch(-st.lean / 2);
+  q[rig.head] = yaw_rotation(st.head_yaw) * pitch(st.head_pitch - st.lean / 2);
+  for (int k = 0; k < 2; ++k) {
+    const double side = k == 0 ? 1 : -1;
+    const Eigen::Vector3d hip_joint = st.hips + hips * s.offsets[rig.up_leg[k]];
+    Eigen::Quaterniond thigh, shin;
+    leg_ik(rig, hip_joint, st.ankle[k], facing(st.heading), thigh, shin);
+    const Eigen::Quaterniond foot = yaw_rotation(st.foot_heading[k]) * pitch(-st.toe_lift[k]);
+    q[rig.up_leg[k]] = (hips.conjugate() * thigh).normalized();
+    q[rig.leg[k]] = (thigh.conjugate() * shin).normalized();
+    q[rig.foot[k]] = (shin.conjugate() * foot).normalized();
+    q[rig.toe[k]] = pitch(0.6 * st.toe_lift[k]);
+    q[rig.arm[k]] = pitch(-st.arm_swing[k]) * axis_z(-side * (kPi / 2 - 0.12));
+    q[rig.forearm[k]] = axis_y(-side * (st.elbow + 0.3 * std::max(0.0, st.arm_swing[k])));
   }
-  return p;
 }
 
-// Knee flexion (radians) a stance aims for at fraction s: for a walk flexion after heel
-// strike, extension through mid-stance, flexion again before lift-off (the real curve's
-// shape, docs/motion.md); for a run flexion to mid-stance and extension to lift-off.
-double stance_knee_target(bool run, double s) {
-  struct Knot {
-    double s, deg;
-  };
-  static constexpr Knot walk[] = {{0, 6}, {0.2, 16}, {0.5, 6}, {0.7, 14}, {1, 40}};
-  static constexpr Knot runk[] = {{0, 14}, {0.45, 30}, {1, 14}};
-  const std::span<const Knot> k = run ? std::span<const Knot>(runk) : std::span<const Knot>(walk);
-  size_t i = 0;
-  while (i + 2 < k.size() && s > k[i + 1].s) ++i;
-  const double u = smoothstep((s - k[i].s) / (k[i + 1].s - k[i].s));
-  return lerp(k[i].deg, k[i + 1].deg, u) * kPi / 180;
+// The stand pose's state at ground position g facing theta, with the pelvis lowered by drop.
+FrameState stand_state(const Rig& rig, const Eigen::Vector2d& g, double theta, double drop) {
+  FrameState st;
+  st.heading = theta;
+  st.hips = Eigen::Vector3d(g.x(), kStandHeight - drop, g.y());
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector3d side = rig.hip[k].x() * left_of(theta);
+    st.ankle[k] = Eigen::Vector3d(g.x(), kAnkleHeight, g.y()) + side;
+    st.foot_heading[k] = theta;
+  }
+  return st;
 }
 
-// Hip-to-ankle distance for a knee flexion.
-double leg_span(const Rig& rig, double flex) {
-  return std::sqrt(rig.thigh * rig.thigh + rig.shin * rig.shin +
-                   2 * rig.thigh * rig.shin * std::cos(flex));
-}
-
-constexpr double kStandFlex = 5 * kPi / 180;
-
-// One foot's timing and pose at time t in a locomotion clip, and the pose it aims to reach
-// at its next heel strike (for the pelvis height: the leg must reach it).
-struct FootPhase {
-  bool stance = false;
-  double s = 0;  // fraction of the stance or the swing
-  FootPose pose, next_strike;
-};
-
-// The body's state at t apart from the pelvis height and the feet.
-FrameState body_state(const GaitSpec& spec, const Rig& rig, const Path& path, double t) {
+FrameState locomotion_state(const GaitSpec& spec, const Rig& rig, const Path& path, double t,
+                            double drop) {
   const double c = spec.cycle_s;
   const double b = path.intensity(t);
   const double theta = path.heading(t);
@@ -178,215 +229,118 @@ FrameState body_state(const GaitSpec& spec, const Rig& rig, const Path& path, do
   FrameState st = stand_state(rig, g, theta, 0);
   const double phase = t / c - std::floor(t / c);
   const double sway_dir = std::cos(2 * kPi * (phase - spec.duty / 2));  // + toward the left foot
-  // Walking backward the legs reach the other way, so pelvis and arms turn the other way too.
-  const double dir = spec.forward_start + spec.forward_end < 0 ? -1.0 : 1.0;
-  st.hips += b * 0.02 * sway_dir * left_of(theta);
-  st.pelvis_yaw = -dir * b * 0.07 * std::cos(2 * kPi * phase);
-  st.chest_yaw = -1.5 * st.pelvis_yaw;
+  const double bob = (spec.run ? -1 : 1) * spec.bob * std::cos(4 * kPi * (phase - spec.duty / 2));
+  const double crouch = b * spec.crouch + b * drop;
+  st.hips = Eigen::Vector3d(g.x(), kStandHeight - crouch + b * bob, g.y()) +
+            b * 0.02 * sway_dir * left_of(theta);
+  st.pelvis_yaw = -b * 0.07 * std::cos(2 * kPi * phase);
+  st.chest_yaw = 1.5 * b * 0.07 * std::cos(2 * kPi * phase);
   st.lean = lerp(kStandLean, spec.lean, b);
   st.elbow = lerp(kStandElbow, spec.elbow, b);
   st.head_yaw = b * spec.head_yaw + spec.head_sweep * std::sin(2 * kPi * path.progress(t));
-  st.arm_swing[0] = -dir * b * spec.arm_swing * std::cos(2 * kPi * phase);
+  st.arm_swing[0] = -b * spec.arm_swing * std::cos(2 * kPi * phase);
   st.arm_swing[1] = -st.arm_swing[0];
+  for (int k = 0; k < 2; ++k) {
+    const double offset = k == 0 ? 0.0 : 0.5;
+    const double lateral = rig.hip[k].x();
+    const double cycle = std::floor(t / c - offset);
+    const double touch_down = (cycle + offset) * c;
+    auto plant = [&](double td, double& heading_out) -> Eigen::Vector3d {
+      const double mid = td + spec.duty * c / 2;
+      heading_out = path.heading(mid);
+      const Eigen::Vector2d at = path.ground(mid);
+      return Eigen::Vector3d(at.x(), kAnkleHeight, at.y()) + lateral * left_of(heading_out);
+    };
+    double h0 = 0, h1 = 0;
+    const Eigen::Vector3d from = plant(touch_down, h0);
+    if (t - touch_down < spec.duty * c) {
+      st.ankle[k] = from;
+      st.foot_heading[k] = h0;
+      continue;
+    }
+    const Eigen::Vector3d to = plant(touch_down + c, h1);
+    const double lift_off = touch_down + spec.duty * c;
+    const double s = (t - lift_off) / (touch_down + c - lift_off);
+    const double distance = (to - from).norm();
+    const double height = spec.step_height * std::clamp(0.25 + 1.5 * distance, 0.0, 1.0);
+    const double arc = std::sin(kPi * s);
+    st.ankle[k] = from + smoothstep(s) * (to - from) + Eigen::Vector3d(0, height * arc, 0);
+    st.foot_heading[k] = lerp(h0, h1, smoothstep(s));
+    st.toe_lift[k] = 0.35 * arc * std::clamp(height / 0.08, 0.0, 1.0);
+  }
   return st;
 }
 
-class Locomotion {
- public:
-  Locomotion(const GaitSpec& spec, const Rig& rig, const Path& path)
-      : spec_(spec), rig_(rig), path_(path) {}
+FrameState standing_state(const GaitSpec& spec, const Rig& rig, double t) {
+  const double u = t / spec.seconds;
+  FrameState st = stand_state(rig, Eigen::Vector2d::Zero(), 0, 0);
+  const double breath = std::sin(2 * kPi * 2 * u);  // two breaths, back to rest at the end
+  st.hips += 0.015 * std::sin(2 * kPi * u) * left_of(0) + Eigen::Vector3d(0, 0.004 * breath, 0);
+  st.lean = kStandLean + 0.02 * breath;
+  st.head_yaw = spec.head_sweep * std::sin(2 * kPi * u);
+  st.head_pitch = 0.05 * std::sin(2 * kPi * u) * (spec.head_sweep > 0 ? 1 : 0);
+  return st;
+}
 
-  // Once the pelvis height is known, late stances rise onto the ball of the foot as far as
-  // the leg needs to keep its knee at the stance target (never stretched straight).
-  void set_pelvis(std::function<double(double)> height) { pelvis_ = std::move(height); }
-
-  // The stance pose of foot k at fraction s of the stance that starts at touch_down.
-  FootPose stance(int k, double touch_down, double s) const {
-    double h = 0;
-    const Eigen::Vector3d at = plant(k, touch_down, h);
-    const FootStyle st = style(touch_down);
-    FootPose p = stance_pose(at, h, st, s);
-    if (!pelvis_ || s <= st.heel_off) return p;
-    const double t = touch_down + s * spec_.duty * spec_.cycle_s;
-    FrameState body = body_state(spec_, rig_, path_, t);
-    body.hips.y() = pelvis_(t);
-    const Eigen::Vector3d hip =
-        body.hips + yaw_rotation(body.heading + body.pelvis_yaw) * rig_.hip[k];
-    const double flex = lerp(kStandFlex, stance_knee_target(spec_.run, s), path_.intensity(t));
-    const double span = leg_span(rig_, flex);
-    if ((hip - p.ankle).norm() <= span) return p;
-    FootStyle more = st;  // bisect for the heel rise that brings the ankle within reach
-    double lo = st.rise, hi = 1.2;
-    for (int i = 0; i < 30; ++i) {
-      more.rise = 0.5 * (lo + hi);
-      ((hip - stance_pose(at, h, more, s).ankle).norm() > span ? lo : hi) = more.rise;
-    }
-    more.rise = hi;
-    return stance_pose(at, h, more, s);
+FrameState jumping_state(const GaitSpec& spec, const Rig& rig, double t) {
+  // Phases (seconds): crouch to 0.35, push off to `take_off`, flight, absorb, stand up.
+  const double take_off = 0.55, flight = spec.jump_flight_s, land = take_off + flight;
+  const double absorb = land + 0.2, end = spec.seconds;
+  const double g = 9.81;
+  const double low = 0.22, lift = 0.03;
+  const double distance = spec.jump_distance;
+  FrameState st = stand_state(rig, Eigen::Vector2d::Zero(), 0, 0);
+  double y = kStandHeight, z = 0, arms = 0;
+  if (t < 0.35) {
+    const double s = smoothstep(t / 0.35);
+    y -= low * s;
+    z = 0.05 * s;
+    arms = -0.8 * s;
+  } else if (t < take_off) {
+    const double s = smoothstep((t - 0.35) / (take_off - 0.35));
+    y = kStandHeight - low + (low + lift) * s;
+    z = 0.05 + 0.1 * s;
+    arms = lerp(-0.8, 1.4, s);
+  } else if (t < land) {
+    const double tf = t - take_off;
+    const double vy = g * flight / 2;
+    y = kStandHeight + lift + vy * tf - g * tf * tf / 2;
+    z = 0.15 + (distance - 0.3) * tf / flight;
+    arms = 1.4 - 0.4 * tf / flight;
+  } else if (t < absorb) {
+    const double s = smoothstep((t - land) / (absorb - land));
+    y = kStandHeight + lift - (lift + low * 0.8) * s;
+    z = distance - 0.15 + 0.1 * s;
+    arms = lerp(1.0, 0.3, s);
+  } else {
+    const double s = smoothstep((t - absorb) / (end - absorb));
+    y = kStandHeight - low * 0.8 * (1 - s);
+    z = distance - 0.05 + 0.05 * s;
+    arms = 0.3 * (1 - s);
   }
-
-  FootPhase foot(int k, double t) const {
-    const double c = spec_.cycle_s, offset = k == 0 ? 0.0 : 0.5;
-    const double touch_down = (std::floor(t / c - offset) + offset) * c;
-    const double stance_s = spec_.duty * c;
-    FootPhase f;
-    f.stance = t - touch_down < stance_s;
-    double next_heading = 0;
-    const Eigen::Vector3d next_plant = plant(k, touch_down + c, next_heading);
-    f.next_strike = stance_pose(next_plant, next_heading, style(touch_down + c), 0);
-    if (f.stance) {
-      f.s = (t - touch_down) / stance_s;
-      f.pose = stance(k, touch_down, f.s);
-      return f;
-    }
-    const double swing = c - stance_s;
-    f.s = (t - touch_down - stance_s) / swing;
-    const FootPose off = stance(k, touch_down, 1);
-    const FootPose before = stance(k, touch_down, 1 - 1e-3);
-    const Eigen::Vector3d v0 = (off.ankle - before.ankle) / (1e-3 * stance_s);
-    const FootPose& to = f.next_strike;
-    const double s = f.s, s2 = s * s, s3 = s2 * s;
-    f.pose.ankle = (2 * s3 - 3 * s2 + 1) * off.ankle + (s3 - 2 * s2 + s) * swing * v0 +
-                   (3 * s2 - 2 * s3) * to.ankle;
-    const double distance = (to.ankle - off.ankle).norm();
-    const double height = spec_.step_height * std::clamp(0.25 + 1.5 * distance, 0.0, 1.0);
-    f.pose.ankle.y() += height * std::sin(kPi * std::pow(s, 0.8));
-    f.pose.heading = lerp(off.heading, to.heading, smoothstep(s));
-    f.pose.pitch = lerp(off.pitch, to.pitch, smoothstep(s));
-    f.pose.toe_bend = off.toe_bend * (1 - smoothstep(2 * s));
-    return f;
-  }
-
-  FootStyle style(double touch_down) const {
-    return foot_style(spec_, path_.intensity(touch_down + spec_.duty * spec_.cycle_s / 2));
-  }
-
-  // The flat ankle position of the stance that starts at touch_down: the root's ground
-  // position where the hip passes over the foot, plus the hip's sideways offset.
-  Eigen::Vector3d plant(int k, double touch_down, double& heading) const {
-    // Stepping sideways the leading foot is planted late in its stance and the trailing one
-    // early, so the trailing foot closes beside the leading one instead of crossing it.
-    const double fwd = std::abs(spec_.forward_start) + std::abs(spec_.forward_end);
-    const double lat = spec_.lateral_start + spec_.lateral_end;
-    const double sideways = std::abs(lat) / std::max(1e-9, std::abs(lat) + fwd);
-    const bool leading = (lat > 0) == (k == 0);
-    const double frac = lerp(spec_.run ? 0.45 : 0.4, leading ? 0.9 : 0.1, sideways);
-    const double over = touch_down + frac * spec_.duty * spec_.cycle_s;
-    heading = path_.heading(over);
-    const Eigen::Vector2d at = path_.ground(over);
-    return Eigen::Vector3d(at.x(), kAnkleHeight, at.y()) + rig_.hip[k].x() * left_of(heading);
-  }
-
- private:
-  const GaitSpec& spec_;
-  const Rig& rig_;
-  const Path& path_;
-  std::function<double(double)> pelvis_;
-};
-
-// Pelvis height for a locomotion clip: each leg that stands must reach its ankle with the
-// knee flexed by the stance target (no leg is ever stretched straight); the pelvis is the soft
-// minimum of these heights, bridged over flights, capped by the standing height less the
-// crouch and smoothed over 0.1 s, on a grid with margins at both ends.
-class PelvisTrack {
- public:
-  PelvisTrack(const GaitSpec& spec, const Rig& rig, const Path& path, const Locomotion& loco,
-              double duration)
-      : t0_(-2 * spec.cycle_s) {
-    const int n = static_cast<int>(std::ceil((duration - 2 * t0_) / kStep)) + 1;
-    std::vector<double> raw(n);
-    for (int i = 0; i < n; ++i) raw[i] = raw_height(spec, rig, path, loco, t0_ + i * kStep);
-    bridge_flights(raw);
-    for (int i = 0; i < n; ++i) {
-      const double b = path.intensity(t0_ + i * kStep);
-      raw[i] = std::min(raw[i], kStandHeight - b * spec.crouch);
-    }
-    const int w = static_cast<int>(std::lround(0.05 / kStep));
-    height_.resize(n);
-    for (int i = 0; i < n; ++i) {
-      double sum = 0;
-      int count = 0;
-      for (int j = std::max(0, i - w); j <= std::min(n - 1, i + w); ++j, ++count) sum += raw[j];
-      height_[i] = sum / count;
-    }
-  }
-
-  double at(double t) const {
-    const double x = std::clamp((t - t0_) / kStep, 0.0, static_cast<double>(height_.size() - 1));
-    const size_t i = std::min(static_cast<size_t>(x), height_.size() - 2);
-    const double a = x - static_cast<double>(i);
-    return (1 - a) * height_[i] + a * height_[i + 1];
-  }
-
- private:
-  static constexpr double kStep = 1.0 / 300;
-
-  // The lowest pelvis height the standing legs allow at t, NaN when no foot stands.
-  static double raw_height(const GaitSpec& spec, const Rig& rig, const Path& path,
-                           const Locomotion& loco, double t) {
-    const FrameState st = body_state(spec, rig, path, t);
-    const double b = path.intensity(t);
-    const Eigen::Quaterniond yaw = yaw_rotation(st.heading + st.pelvis_yaw);
-    constexpr double kSoft = 0.0015;
-    const double shift = kStandHeight;  // keeps the exponentials in range
-    double sum = 0;
-    for (int k = 0; k < 2; ++k) {
-      const FootPhase f = loco.foot(k, t);
-      if (!f.stance || f.s > foot_style(spec, b).heel_off) continue;
-      const double flex = lerp(kStandFlex, stance_knee_target(spec.run, f.s), b);
-      const Eigen::Vector3d hip = st.hips + yaw * rig.hip[k];
-      const double span = leg_span(rig, flex) - 0.0005;
-      const double across = std::hypot(hip.x() - f.pose.ankle.x(), hip.z() - f.pose.ankle.z());
-      const double reach = f.pose.ankle.y() +
-                           std::sqrt(std::max(0.0, span * span - across * across)) - rig.hip[k].y();
-      sum += std::exp(-(reach - shift) / kSoft);
-    }
-    return sum > 0 ? shift - kSoft * std::log(sum) : std::nan("");
-  }
-
-  // Flights (no foot standing) are bridged by a cubic between the heights and slopes at
-  // their ends.
-  static void bridge_flights(std::vector<double>& h) {
-    const int n = static_cast<int>(h.size());
-    for (int i = 0; i < n;) {
-      if (!std::isnan(h[i])) {
-        ++i;
-        continue;
-      }
-      int e = i;
-      while (e < n && std::isnan(h[e])) ++e;
-      const int a = i - 1, z = e;
-      if (a < 1 || z + 1 >= n) {
-        const double v = a >= 0 ? h[a] : z < n ? h[z] : kStandHeight;
-        for (int j = i; j < e; ++j) h[j] = v;
-      } else {
-        const double len = z - a, m0 = (h[a] - h[a - 1]) * len, m1 = (h[z + 1] - h[z]) * len;
-        for (int j = i; j < e; ++j) {
-          const double s = (j - a) / len, s2 = s * s, s3 = s2 * s;
-          h[j] = (2 * s3 - 3 * s2 + 1) * h[a] + (s3 - 2 * s2 + s) * m0 + (3 * s2 - 2 * s3) * h[z] +
-                 (s3 - s2) * m1;
-        }
-      }
-      i = e;
-    }
-  }
-
-  double t0_;
-  std::vector<double> height_;
-};
-
-FrameState locomotion_state(const GaitSpec& spec, const Rig& rig, const Path& path,
-                            const Locomotion& loco, const PelvisTrack& pelvis, double t) {
-  FrameState st = body_state(spec, rig, path, t);
-  const double c = spec.cycle_s, phase = t / c - std::floor(t / c);
-  // An extra bounce for bouncy styles (spec.bob), lowest at each heel strike.
-  st.hips.y() = pelvis.at(t) - path.intensity(t) * spec.bob * 0.5 * (1 + std::cos(4 * kPi * phase));
+  st.hips = Eigen::Vector3d(0, y, z);
+  st.lean = kStandLean + 0.35 * (kStandHeight - std::min(y, kStandHeight)) / low;
+  st.arm_swing[0] = st.arm_swing[1] = arms;
+  st.elbow = kStandElbow + 0.3 * std::abs(arms) / 1.4;
+  // Feet: planted at the start until take-off, then carried under the body and tucked, then
+  // planted at the landing spot; blended over 0.1 s at each end of the flight.
   for (int k = 0; k < 2; ++k) {
-    const FootPhase f = loco.foot(k, t);
-    st.ankle[k] = f.pose.ankle;
-    st.foot_heading[k] = f.pose.heading;
-    st.toe_lift[k] = f.pose.pitch;
-    st.toe_bend[k] = f.pose.toe_bend;
+    const Eigen::Vector3d side(rig.hip[k].x(), 0, 0);
+    const Eigen::Vector3d start = Eigen::Vector3d(0, kAnkleHeight, 0) + side;
+    const Eigen::Vector3d landing = Eigen::Vector3d(0, kAnkleHeight, distance) + side;
+    const double leg = rig.thigh + rig.shin;
+    const Eigen::Vector3d carried =
+        st.hips + side + Eigen::Vector3d(0, rig.hip[k].y() - leg * (0.93 - spec.tuck), 0.05);
+    if (t <= take_off) {
+      st.ankle[k] = start;
+    } else if (t >= land) {
+      st.ankle[k] = landing;
+    } else {
+      const double out = smoothstep((t - take_off) / 0.1), in = smoothstep((land - t) / 0.1);
+      const Eigen::Vector3d from = start + out * (carried - start);
+      st.ankle[k] = landing + in * (from - landing);
+      st.toe_lift[k] = -0.4 * std::min(out, in);  // toes point down in the air
+    }
   }
   return st;
 }
@@ -422,10 +376,7 @@ Skeleton starter_skeleton() {
   return s;
 }
 
-namespace {
-
-Motion make_unmirrored(const GaitSpec& spec, double fps) {
-  using namespace gait;
+Motion make_gait_clip(const GaitSpec& spec, double fps) {
   Motion m;
   m.source = spec.name;
   m.skeleton = starter_skeleton();
@@ -443,36 +394,17 @@ Motion make_unmirrored(const GaitSpec& spec, double fps) {
   m.rotations.resize(static_cast<size_t>(m.num_frames) * J);
   m.root_translations.resize(m.num_frames);
   const Path path(timed, duration);
-  if (spec.kind == GaitKind::kCycle) {
-    Locomotion loco(timed, rig, path);
-    const PelvisTrack pelvis(timed, rig, path, loco, duration);
-    loco.set_pelvis([&pelvis](double t) { return pelvis.at(t); });
-    for (int f = 0; f < m.num_frames; ++f) {
-      const FrameState st = locomotion_state(timed, rig, path, loco, pelvis, f / fps);
-      m.root_translations[f] = st.hips;
-      pose_frame(rig, m.skeleton, st, m.frame_rotations(f));
-    }
-    return m;
-  }
+  const double drop = reach_drop(timed, rig);
   for (int f = 0; f < m.num_frames; ++f) {
     const double t = f / fps;
-    const FrameState st = spec.kind == GaitKind::kStand ? standing_state(timed, rig, t)
-                                                        : jumping_state(timed, rig, t);
+    const FrameState st = spec.kind == GaitKind::kCycle
+                              ? locomotion_state(timed, rig, path, t, drop)
+                          : spec.kind == GaitKind::kStand ? standing_state(timed, rig, t)
+                                                          : jumping_state(timed, rig, t);
     m.root_translations[f] = st.hips;
     pose_frame(rig, m.skeleton, st, m.frame_rotations(f));
   }
   return m;
-}
-
-}  // namespace
-
-Motion make_gait_clip(const GaitSpec& spec, double fps) {
-  Motion m = make_unmirrored(spec, fps);
-  if (!spec.mirrored) return m;
-  Result<Motion> mirrored = mirror_motion(m);
-  assert(mirrored.ok());  // the starter skeleton is symmetric by construction
-  mirrored->source = spec.name;
-  return std::move(mirrored).value();
 }
 
 }  // namespace styleirl

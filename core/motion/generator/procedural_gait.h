@@ -6,19 +6,13 @@
 // and sideways, ramped from start to end values, or a bell sin^2 that starts and ends at
 // rest) and a heading profile. Each foot alternates stance and swing over the gait cycle
 // (the left foot touches down at phase 0, the right at 1/2; duty is the stance fraction, below
-// 1/2 for a run, which then has flight). A stance rolls the foot as a rigid body: heel strike
-// (toe up), flat, then up onto the ball of the foot (toes flat) until lift-off; the flat foot
-// sits where the hip passes over it (sideways, the leading foot late and the trailing one
-// early, so the legs never cross). A swing foot travels from its lift-off pose, with its
-// velocity, to the next heel strike on a Hermite arc of step_height. The pelvis height follows
-// from the legs: each leg in its heel strike or flat phase reaches its ankle with the knee at a
-// target flexion shaped like a real stance (flexion after heel strike, extension at
-// mid-stance), the pelvis being the soft minimum of those heights, smoothed; late stances rise
-// onto the ball as far as the leg needs to keep that flexion, so no leg is stretched straight.
-// Legs reach their feet by analytic two-bone IK. On top: `bob` lowers the pelvis at each heel
-// strike (a bouncy style), the pelvis sways toward the stance foot and turns with the stepping
-// leg; the chest counter-turns; the arms counter-swing the legs (turns and swings reverse
-// walking backward); the head holds a yaw (a watchful walk) or sweeps.
+// 1/2 for a run, which then has flight). A stance foot is planted at a fixed world point: the
+// root's ground position at mid-stance plus the hip's sideways offset, so feet never slide. A
+// swing foot travels between its plants on an eased arc of step_height. Legs reach their feet
+// by analytic two-bone IK with the knee toward the facing direction. On top: the pelvis bobs
+// twice a cycle (up at mid-stance for a walk, down for a run), sways toward the stance foot
+// and turns with the stepping leg; the chest counter-turns; the arms counter-swing the legs;
+// the head holds a yaw (a watchful walk) or sweeps.
 //
 // Standing (kStand): both feet planted, breathing, a small weight shift, an optional head
 // sweep; it starts and ends in the stand pose. Jumping (kJump): crouch, take off, a ballistic
@@ -61,9 +55,6 @@ struct GaitSpec {
   double jump_distance = 0.8;
   double jump_flight_s = 0.4;
   double tuck = 0.15;
-  // The clip is made as specified, then mirrored left for right (mirror.h): the left and
-  // right versions of a move are then exact mirror images, each led by its own side's foot.
-  bool mirrored = false;
 };
 
 // The starter humanoid: 1.75 m, metres, T-pose facing +Z, +Y up, names a joint-role search

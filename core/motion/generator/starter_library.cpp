@@ -1,6 +1,5 @@
 #include "core/motion/generator/starter_library.h"
 
-#include <cmath>
 #include <numbers>
 
 #include "core/motion/io/bvh_writer.h"
@@ -21,7 +20,7 @@ GaitSpec walk(const std::string& name, double speed) {
   g.forward_start = g.forward_end = speed;
   g.cycle_s = walk_cycle(speed);
   g.arm_swing = 0.15 + 0.2 * speed;
-  g.bob = 0;
+  g.bob = 0.012 + 0.01 * speed;
   return g;
 }
 
@@ -33,7 +32,7 @@ GaitSpec run(const std::string& name, double speed) {
   g.cycle_s = run_cycle(speed);
   g.duty = 0.38;
   g.step_height = 0.16;
-  g.bob = 0;
+  g.bob = 0.035;
   g.lean = 0.18;
   g.arm_swing = 0.6;
   g.elbow = 1.3;
@@ -50,7 +49,7 @@ GaitSpec steps(const std::string& name, double forward, double lateral, double t
   g.cycles = cycles;
   g.cycle_s = 1.0;
   g.arm_swing = 0.2;
-  g.bob = 0;
+  g.bob = 0.015;
   g.step_height = 0.07;
   return g;
 }
@@ -65,12 +64,12 @@ GaitSpec ramp(GaitSpec g, const std::string& name, double from, double to) {
 GaitSpec sneak(const std::string& name) {
   GaitSpec g = walk(name, 0.6);
   g.cycle_s = 1.4;
-  g.crouch = 0.18;
+  g.crouch = 0.14;
   g.lean = 0.35;
   g.step_height = 0.06;
   g.arm_swing = 0.1;
   g.elbow = 1.1;
-  g.bob = 0.012;
+  g.bob = 0.008;
   g.head_yaw = 0;
   return g;
 }
@@ -86,7 +85,7 @@ GaitSpec watchful(const std::string& name, double head) {
 GaitSpec playful(const std::string& name) {
   GaitSpec g = walk(name, 1.3);
   g.cycle_s = 0.9;
-  g.bob = 0.03;
+  g.bob = 0.05;
   g.step_height = 0.15;
   g.arm_swing = 0.6;
   g.elbow = 0.6;
@@ -114,18 +113,9 @@ GaitSpec jump(const std::string& name, double distance, double flight, double tu
   return g;
 }
 
-GaitSpec mirrored(GaitSpec g, const std::string& name) {
-  g.name = name;
-  g.mirrored = true;
-  return g;
-}
-
-// A turn while walking spreads over more than one stride when it is large: 45 deg over one,
-// 90 over two, 180 over three.
 GaitSpec turning(GaitSpec g, const std::string& name, double turn) {
   g.name = name;
   g.turn_rad = turn;
-  g.cycles = 1 + static_cast<int>(std::abs(turn) / (80 * kDeg));
   return g;
 }
 
@@ -151,22 +141,21 @@ std::vector<GaitSpec> starter_clip_specs() {
     const std::string side = deg > 0 ? "left_" : "right_";
     GaitSpec g =
         turning(walk("", 1.2), "walk_turn_" + side + std::to_string(std::abs(deg)), deg * kDeg);
+    if (std::abs(deg) == 180) g.cycles = 2;
     clips.push_back(g);
   }
   // Backward and sideways, from rest to rest.
   clips.push_back(steps("walk_backward", -1.0, 0, 0, 2));
   clips.push_back(steps("walk_backward_short", -0.8, 0, 0, 1));
-  // Left moves are the right ones mirrored, so each is led by its own side's foot.
-  clips.push_back(mirrored(steps("", 0, -0.7, 0, 1), "sidestep_left"));
+  clips.push_back(steps("sidestep_left", 0, 0.7, 0, 1));
   clips.push_back(steps("sidestep_right", 0, -0.7, 0, 1));
-  clips.push_back(mirrored(steps("", 0, -0.8, 0, 2), "sidestep_left_long"));
+  clips.push_back(steps("sidestep_left_long", 0, 0.8, 0, 2));
   clips.push_back(steps("sidestep_right_long", 0, -0.8, 0, 2));
   // Turns in place.
-  for (const int deg : {45, 90, 180}) {
-    const std::string n = std::to_string(deg);
-    const GaitSpec right = steps("turn_in_place_right_" + n, 0, 0, -deg * kDeg, deg == 180 ? 2 : 1);
-    clips.push_back(mirrored(right, "turn_in_place_left_" + n));
-    clips.push_back(right);
+  for (const int deg : {45, -45, 90, -90, 180, -180}) {
+    const std::string side = deg > 0 ? "left_" : "right_";
+    clips.push_back(steps("turn_in_place_" + side + std::to_string(std::abs(deg)), 0, 0, deg * kDeg,
+                          std::abs(deg) == 180 ? 2 : 1));
   }
   // Running.
   GaitSpec run_start = ramp(run("", 3.0), "run_start", 0, 3.0);

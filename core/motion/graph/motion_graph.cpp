@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numeric>
 
 #include "core/motion/base/forward_kinematics.h"
@@ -217,26 +216,6 @@ Result<MotionGraph> build_motion_graph(std::span<const ClipPoses> clips,
     }
   }
   return MotionGraph::from_lists(lists);
-}
-
-std::vector<LeftOut> explain_left_out(const MotionGraph& g, std::span<const ClipPoses> clips) {
-  std::vector<LeftOut> out;
-  const int n = g.num_clips();
-  for (int i = 0; i < n; ++i) {
-    if (g.component(i) == 0) continue;
-    LeftOut l;
-    l.clip = i;
-    l.next_m = l.previous_m = std::numeric_limits<double>::infinity();
-    for (int j = 0; j < n; ++j) {
-      if (g.component(j) != 0 || clips[j].skeleton_group != clips[i].skeleton_group) continue;
-      const double next = pose_distance(clips[i].end, clips[j].start);
-      const double previous = pose_distance(clips[j].end, clips[i].start);
-      if (next < l.next_m) l.next_m = next, l.nearest_next = j;
-      if (previous < l.previous_m) l.previous_m = previous, l.nearest_previous = j;
-    }
-    out.push_back(l);
-  }
-  return out;
 }
 
 }  // namespace styleirl

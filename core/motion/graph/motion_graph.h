@@ -110,18 +110,6 @@ class MotionGraph {
 Result<MotionGraph> build_motion_graph(std::span<const ClipPoses> clips,
                                        const MotionGraphParams& params = {});
 
-// Why a clip is outside the largest component: the nearest way out of it into the component
-// (its end pose against every component clip's start) and the nearest way in (every component
-// clip's end against its start), each with its pose distance; a clip joins only when both are
-// within the threshold (and the component reaches them). -1 and +inf when the component is
-// empty or holds no clip of the same skeleton.
-struct LeftOut {
-  int clip = -1;
-  int nearest_next = -1, nearest_previous = -1;  // clips of the largest component
-  double next_m = 0, previous_m = 0;
-};
-std::vector<LeftOut> explain_left_out(const MotionGraph& graph, std::span<const ClipPoses> clips);
-
 // Strongly connected components of a graph given as CSR successor lists: component[v] for
 // every vertex, numbered in the order Tarjan's algorithm completes them. Iterative.
 std::vector<int32_t> strongly_connected_components(std::span<const int64_t> row_offsets,

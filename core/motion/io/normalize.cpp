@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 #include "core/motion/base/forward_kinematics.h"
@@ -135,51 +134,6 @@ double percentile(std::vector<double> v, double p) {
   const size_t k = std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size())));
   std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
   return v[k];
-}
-
-// Step 6: warnings when the normalized take is implausible for a human-sized character (a
-// rig may not be human, so these never fail): legs outside 0.25-1.6 m, the root faster than
-// 12 m/s, or the hips kept below 45% of the leg's length above the floor. Each names the
-// setting to check.
-void warn_if_implausible(Motion& m, const JointRoles& roles) {
-  const auto fmt = [](double x) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2f", x);
-    return std::string(buf);
-  };
-  const std::vector<int> frames = sample_frames(m.num_frames);
-  const std::vector<Eigen::Vector3d> p = sampled_positions(m, frames);
-  const size_t J = static_cast<size_t>(m.num_joints());
-  double path = 0;
-  for (size_t k = 1; k < frames.size(); ++k) {
-    const Eigen::Vector3d d = p[k * J] - p[(k - 1) * J];
-    path += std::hypot(d.x(), d.z());
-  }
-  const double speed = m.seconds() > 0 ? path / m.seconds() : 0;
-  if (speed > 12) {
-    m.warnings.push_back(m.source + ": the root moves at " + fmt(speed) +
-                         " m/s, faster than a person runs; check the units (--units)");
-  }
-  if (!roles.has_feet() || !roles.has_legs()) return;
-  const int knee = m.skeleton.parents[roles.left_foot];
-  if (knee <= 0) return;
-  const double leg = m.skeleton.offsets[roles.left_foot].norm() + m.skeleton.offsets[knee].norm();
-  if (leg < 0.25 || leg > 1.6) {
-    m.warnings.push_back(m.source + ": the legs measure " + fmt(leg) +
-                         " m (a person's: about 0.7-1.0 m); check the units (--units)");
-    return;
-  }
-  std::vector<double> hips;
-  for (size_t k = 0; k < frames.size(); ++k) {
-    const Eigen::Vector3d* q = p.data() + k * J;
-    const double floor = std::min(q[roles.left_foot].y(), q[roles.right_foot].y());
-    hips.push_back(0.5 * (q[roles.left_leg_top].y() + q[roles.right_leg_top].y()) - floor);
-  }
-  const double hip = percentile(hips, 0.5);
-  if (hip < 0.45 * leg) {
-    m.warnings.push_back(m.source + ": the hips stay " + fmt(hip) + " m above the feet with legs " +
-                         fmt(leg) + " m long, as if lying down; check the up axis (--up)");
-  }
 }
 
 }  // namespace
@@ -359,7 +313,6 @@ Result<NormalizeReport> normalize_motion(Motion& m, const NormalizeOptions& opti
     for (Eigen::Vector3d& t : m.root_translations) t.y() -= floor;
     report.floor_shift_m = -floor;
   }
-  warn_if_implausible(m, roles);
   return report;
 }
 

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "core/motion/base/forward_kinematics.h"
-#include "core/motion/base/root_motion.h"
 
 namespace styleirl {
 
@@ -44,11 +43,10 @@ Status check_path(std::span<const Motion> takes, std::span<const PathClip> clips
 }
 
 // What the cleanup needs from a source take: its foot contacts and, per frame, the left and
-// right ankles' and toe points' world positions and the feet's yaw (interleaved).
+// right ankles' world positions (interleaved).
 struct TakeFeet {
   FootContacts contacts;
-  std::vector<Eigen::Vector3d> ankles, toes, balls;
-  std::vector<double> yaws;
+  std::vector<Eigen::Vector3d> ankles;
 };
 
 TakeFeet take_feet(const Motion& take, const JointRoles& roles, const ContactParams& params) {
@@ -59,14 +57,8 @@ TakeFeet take_feet(const Motion& take, const JointRoles& roles, const ContactPar
   const size_t J = static_cast<size_t>(take.num_joints());
   for (int f = 0; f < take.num_frames; ++f) {
     const size_t row = static_cast<size_t>(f) * J;
-    for (const int foot : {roles.left_foot, roles.right_foot}) {
-      const int toe = foot == roles.left_foot ? roles.left_toe : roles.right_toe;
-      t.ankles.push_back(pos[row + static_cast<size_t>(foot)]);
-      const int ball = foot_ball(take.skeleton, foot, toe);
-      t.toes.push_back(toe >= 0 ? pos[row + static_cast<size_t>(toe)] : t.ankles.back());
-      t.balls.push_back(ball >= 0 ? pos[row + static_cast<size_t>(ball)] : t.ankles.back());
-      t.yaws.push_back(ball >= 0 ? foot_yaw(t.ankles.back(), t.balls.back()) : 0.0);
-    }
+    t.ankles.push_back(pos[row + static_cast<size_t>(roles.left_foot)]);
+    t.ankles.push_back(pos[row + static_cast<size_t>(roles.right_foot)]);
   }
   return t;
 }
@@ -109,29 +101,10 @@ Result<ClipPath> ClipPath::build(std::span<const Motion> takes, std::span<const 
       p.contacts_.right.push_back(source->contacts.right[f]);
       for (size_t side = 0; side < 2; ++side) {
         const size_t now = 2 * static_cast<size_t>(f) + side;
-        const bool first = f == r.first;
-        const Eigen::Vector3d step = first ? Eigen::Vector3d::Zero()
-                                           : Eigen::Vector3d(yaw * (ankles[now] - ankles[now - 2]));
-        const Eigen::Vector3d toe_step =
-            first ? Eigen::Vector3d::Zero()
-                  : Eigen::Vector3d(yaw * (source->toes[now] - source->toes[now - 2]));
-        auto turned = [&](const std::vector<Eigen::Vector3d>& from,
-                          const std::vector<Eigen::Vector3d>& to) {
-          if (first) return Eigen::Quaterniond::Identity();
-          return Eigen::Quaterniond(
-              yaw *
-              Eigen::Quaterniond::FromTwoVectors(to[now - 2] - from[now - 2], to[now] - from[now]) *
-              yaw.conjugate());
-        };
-        const Eigen::Quaterniond foot_turn = turned(ankles, source->balls);
-        const Eigen::Quaterniond toe_turn = turned(source->balls, source->toes);
-        const double yaw_step = first ? 0.0 : wrap_angle(source->yaws[now] - source->yaws[now - 2]);
+        const Eigen::Vector3d step = f == r.first
+                                         ? Eigen::Vector3d::Zero()
+                                         : Eigen::Vector3d(yaw * (ankles[now] - ankles[now - 2]));
         (side == 0 ? p.reference_.left : p.reference_.right).push_back(step);
-        (side == 0 ? p.reference_.left_toe : p.reference_.right_toe).push_back(toe_step);
-        (side == 0 ? p.reference_.left_foot_turn : p.reference_.right_foot_turn)
-            .push_back(foot_turn);
-        (side == 0 ? p.reference_.left_toe_turn : p.reference_.right_toe_turn).push_back(toe_turn);
-        (side == 0 ? p.reference_.left_yaw : p.reference_.right_yaw).push_back(yaw_step);
       }
     }
   }

@@ -45,9 +45,6 @@ std::vector<Eigen::Vector3d> reference_track(const std::vector<Eigen::Vector3d>*
 struct Foot {
   LegChain chain;
   std::vector<Eigen::Vector3d> offset;
-  std::vector<Eigen::Quaterniond> turn;      // empty without the reference's ball steps
-  int ball = -1;                             // the toe joint, when the toe point is its child
-  std::vector<Eigen::Quaterniond> toe_turn;  // of the toe joint, after the foot's turn
 };
 
 // The ankle corrections of one foot: in each planted run, toward the run's middle-frame
@@ -84,45 +81,6 @@ std::vector<Eigen::Vector3d> foot_offsets(const std::vector<Eigen::Vector3d>& po
   return offset;
 }
 
-// The rotations (world) of one foot, or of its toe joint, that make the vector from joint a to
-// joint b turn as it does in the source in each planted run: as it is at the run's middle
-// frame, and from there by the source's frame-to-frame turns (`steps`, identity at a clip's
-// first frame); slerped out over `fade` frames outside the run. `before` is a rotation
-// already applied to the vector (the foot's, for the toe joint). The twist about the vector
-// is left as it is.
-std::vector<Eigen::Quaterniond> foot_turns(
-    const std::vector<Eigen::Vector3d>& pos, size_t J, int a, int b,
-    const std::vector<uint8_t>& planted, const std::vector<Eigen::Quaterniond>& steps, int fade,
-    const std::vector<Eigen::Quaterniond>* before = nullptr) {
-  const int n = static_cast<int>(planted.size());
-  std::vector<Eigen::Quaterniond> turn(planted.size(), Eigen::Quaterniond::Identity());
-  auto now = [&](int f) {
-    const Eigen::Vector3d v = pos[static_cast<size_t>(f) * J + static_cast<size_t>(b)] -
-                              pos[static_cast<size_t>(f) * J + static_cast<size_t>(a)];
-    return before ? Eigen::Vector3d((*before)[f] * v) : v;
-  };
-  for (const std::pair<int, int>& run : planted_runs(planted)) {
-    const int first = run.first, last = run.second, mid = (first + last) / 2;
-    std::vector<Eigen::Vector3d> target(static_cast<size_t>(last - first + 1), now(mid));
-    for (int f = mid + 1; f <= last; ++f) target[f - first] = steps[f] * target[f - 1 - first];
-    for (int f = mid - 1; f >= first; --f)
-      target[f - first] = steps[f + 1].conjugate() * target[f + 1 - first];
-    auto correction = [&](int f) {
-      return Eigen::Quaterniond::FromTwoVectors(now(f), target[f - first]);
-    };
-    for (int f = first; f <= last; ++f) turn[f] = correction(f) * turn[f];
-    for (int i = 1; i <= fade; ++i) {
-      const double w = 1 - smoothstep(static_cast<double>(i) / (fade + 1));
-      const Eigen::Quaterniond id = Eigen::Quaterniond::Identity();
-      if (first - i >= 0 && !planted[first - i])
-        turn[first - i] = id.slerp(w, correction(first)) * turn[first - i];
-      if (last + i < n && !planted[last + i])
-        turn[last + i] = id.slerp(w, correction(last)) * turn[last + i];
-    }
-  }
-  return turn;
-}
-
 // How far to lower the root in each frame so every corrected ankle is within reach_fraction of
 // its leg's length (Kovar et al. adjust the root too), smoothed over `fade` frames so it does
 // not pop. A leg the animation itself stretches further is left as stretched, up to what the IK
@@ -152,18 +110,6 @@ std::vector<double> root_drops(const std::vector<Eigen::Vector3d>& pos, size_t J
 }
 
 }  // namespace
-
-int foot_ball(const Skeleton& skeleton, int foot, int toe) {
-  if (foot < 0 || toe < 0 || toe == foot) return -1;
-  int j = toe;
-  while (j >= 0 && skeleton.parents[j] != foot) j = skeleton.parents[j];
-  return j;
-}
-
-double foot_yaw(const Eigen::Vector3d& ankle, const Eigen::Vector3d& toe) {
-  const Eigen::Vector3d d = toe - ankle;
-  return std::hypot(d.x(), d.z()) > 1e-9 ? std::atan2(d.x(), d.z()) : 0.0;
-}
 
 Status FootCleanupParams::validate() const {
   if (!std::isfinite(blend_s) || blend_s < 0) {
@@ -231,24 +177,6 @@ Result<FootCleanupReport> clean_foot_skate(Motion& m, const JointRoles& roles,
     }
     feet[side].offset = foot_offsets(pos, J, feet[side].chain.ankle, *planted[side], steps[side],
                                      fade, params.pin_height, report.runs);
-    const int ball =
-        foot_ball(m.skeleton, foot_joint[side], side == 0 ? roles.left_toe : roles.right_toe);
-    const std::vector<Eigen::Quaterniond>* foot_vec =
-        reference ? (side == 0 ? &reference->left_foot_turn : &reference->right_foot_turn)
-                  : nullptr;
-    if (ball >= 0 && foot_vec && static_cast<int>(foot_vec->size()) == n) {
-      feet[side].turn =
-          foot_turns(pos, J, feet[side].chain.ankle, ball, *planted[side], *foot_vec, fade);
-      // A toe joint between the foot and the toe point: its bend is held the same way.
-      const int toe = side == 0 ? roles.left_toe : roles.right_toe;
-      const std::vector<Eigen::Quaterniond>& toe_vec =
-          side == 0 ? reference->left_toe_turn : reference->right_toe_turn;
-      if (toe != ball && m.skeleton.parents[toe] == ball && static_cast<int>(toe_vec.size()) == n) {
-        feet[side].ball = ball;
-        feet[side].toe_turn =
-            foot_turns(pos, J, ball, toe, *planted[side], toe_vec, fade, &feet[side].turn);
-      }
-    }
   }
   const std::vector<double> drop = root_drops(pos, J, feet, params.reach_fraction, fade);
 
@@ -256,10 +184,8 @@ Result<FootCleanupReport> clean_foot_skate(Motion& m, const JointRoles& roles,
   std::vector<Eigen::Quaterniond> frame_rot(J);
   for (int f = 0; f < n; ++f) {
     bool any = drop[f] > 0;
-    for (const Foot& foot : feet) {
-      any = any || (!foot.offset.empty() && foot.offset[f].norm() > 1e-12) ||
-            (!foot.turn.empty() && foot.turn[f].vec().norm() > 1e-12);
-    }
+    for (const Foot& foot : feet)
+      any = any || (!foot.offset.empty() && foot.offset[f].norm() > 1e-12);
     if (!any) continue;
     m.root_translations[f].y() -= drop[f];
     report.max_root_drop_m = std::max(report.max_root_drop_m, drop[f]);
@@ -267,10 +193,7 @@ Result<FootCleanupReport> clean_foot_skate(Motion& m, const JointRoles& roles,
     const Eigen::Vector3d forward = body_forward(m, roles, frame_pos, frame_rot);
     // The legs are separate subtrees, so both solve from the same forward kinematics.
     for (const Foot& foot : feet) {
-      const bool turns = !foot.turn.empty() && foot.turn[f].vec().norm() > 1e-12;
-      if (foot.offset.empty() || (foot.offset[f].norm() <= 1e-12 && drop[f] <= 0 && !turns)) {
-        continue;
-      }
+      if (foot.offset.empty() || (foot.offset[f].norm() <= 1e-12 && drop[f] <= 0)) continue;
       const Eigen::Vector3d target =
           pos[static_cast<size_t>(f) * J + static_cast<size_t>(foot.chain.ankle)] + foot.offset[f];
       report.max_correction_m = std::max(report.max_correction_m, foot.offset[f].norm());
@@ -279,58 +202,10 @@ Result<FootCleanupReport> clean_foot_skate(Motion& m, const JointRoles& roles,
                         forward)) {
         ++report.unreached;
       }
-      if (turns) {
-        // The IK kept the foot's world rotation W; turn it by the correction R in the world:
-        // local' = local * W^-1 * R * W.
-        const Eigen::Quaterniond& w = frame_rot[static_cast<size_t>(foot.chain.ankle)];
-        Eigen::Quaterniond& local = m.frame_rotations(f)[foot.chain.ankle];
-        local = (local * (w.conjugate() * foot.turn[f] * w)).normalized();
-        if (foot.ball >= 0) {
-          // The toe's world rotation Wt follows the foot's turn R; turn it on by R2:
-          // local' = local * Wt^-1 R^-1 R2 R Wt.
-          const Eigen::Quaterniond& wt = frame_rot[static_cast<size_t>(foot.ball)];
-          Eigen::Quaterniond& toe_local = m.frame_rotations(f)[foot.ball];
-          toe_local = (toe_local * (wt.conjugate() * foot.turn[f].conjugate() * foot.toe_turn[f] *
-                                    foot.turn[f] * wt))
-                          .normalized();
-        }
-      }
     }
   }
   return report;
 }
-
-namespace {
-
-// What a path added to the toe point's ground movement and the foot's yaw over one planted
-// run [first, last], against the reference's toe and yaw steps (nothing without them).
-void measure_toe_and_yaw(const std::vector<Eigen::Vector3d>& pos, size_t J, size_t ankle, int toe,
-                         int ball, int first, int last, const FootReference* ref, int side,
-                         FootSlide& out) {
-  if (!ref || toe < 0 || ball < 0) return;
-  const std::vector<Eigen::Vector3d>& toe_steps = side == 0 ? ref->left_toe : ref->right_toe;
-  const std::vector<double>& yaw_steps = side == 0 ? ref->left_yaw : ref->right_yaw;
-  const size_t t = static_cast<size_t>(toe), b = static_cast<size_t>(ball), n = pos.size() / J;
-  if (toe_steps.size() != n || yaw_steps.size() != n) return;
-  auto at = [&](int f, size_t j) { return pos[static_cast<size_t>(f) * J + j]; };
-  const std::vector<Eigen::Vector3d> track =
-      reference_track(&toe_steps, first, last, first, at(first, t));
-  const double yaw0 = foot_yaw(at(first, ankle), at(first, b));
-  double turned = 0;
-  for (int f = first; f <= last; ++f) {
-    Eigen::Vector3d d = at(f, t) - track[f - first];
-    d.y() = 0;
-    out.toe_added_m = std::max(out.toe_added_m, d.norm());
-    if (f > first) turned += yaw_steps[f];
-    // A foot pitched steeper than 60 deg (on its toes) has no meaningful yaw.
-    const Eigen::Vector3d v = at(f, b) - at(f, ankle);
-    if (std::hypot(v.x(), v.z()) < 0.5 * v.norm()) continue;
-    const double added = wrap_angle(foot_yaw(at(f, ankle), at(f, b)) - yaw0 - turned);
-    out.yaw_added_deg = std::max(out.yaw_added_deg, std::abs(added) * 180 / 3.14159265358979);
-  }
-}
-
-}  // namespace
 
 FootSlide measure_foot_slide(const Motion& m, const JointRoles& roles, const FootContacts& contacts,
                              bool ground_only, const FootReference* reference) {
@@ -339,7 +214,6 @@ FootSlide measure_foot_slide(const Motion& m, const JointRoles& roles, const Foo
   const size_t J = static_cast<size_t>(m.num_joints());
   const std::vector<Eigen::Vector3d> pos = world_positions(m);
   const int joint[2] = {roles.left_foot, roles.right_foot};
-  const int toe[2] = {roles.left_toe, roles.right_toe};
   const std::vector<uint8_t>* planted[2] = {&contacts.left, &contacts.right};
   const std::vector<Eigen::Vector3d>* steps[2] = {reference ? &reference->left : nullptr,
                                                   reference ? &reference->right : nullptr};
@@ -354,8 +228,6 @@ FootSlide measure_foot_slide(const Motion& m, const JointRoles& roles, const Foo
         if (ground_only) d.y() = 0;
         slide.max_m = std::max(slide.max_m, d.norm());
       }
-      measure_toe_and_yaw(pos, J, a, toe[side], foot_ball(m.skeleton, joint[side], toe[side]),
-                          first, last, reference, side, slide);
     }
   }
   return slide;

@@ -15,12 +15,6 @@
 // touch-down and after lift-off, so the foot does not pop; corrections of neighbouring runs of
 // the same foot that meet in a short swing add. Where a pin is out of the leg's reach the root
 // is lowered just enough (as Kovar et al. do), smoothly over the fade.
-// With the reference's foot turns the foot's rotation is held too: in a planted run the
-// ankle-to-ball vector keeps its middle-frame direction turned by the source's own turns
-// since (a foot that pivots or rolls in its clip still does), by turning the foot about the
-// ankle, and a toe joint likewise, faded like the position, so placing and blending two clips that
-// meet in a stance neither spin the planted foot nor sweep its toe. (The twist about the
-// ankle-to-ball axis is left as it is.)
 //
 // The pin is the run's middle, so the correction is split between the run's ends; in a path
 // of clips (clip_path.h) cleanup runs over the whole path, so a stance across a transition has
@@ -54,26 +48,10 @@ struct FootCleanupReport {
 };
 
 // Per frame, each ankle's movement since the previous frame in its source clip (zero at a
-// clip's first frame), in the take's world frame; optionally (empty when unknown) the same
-// for the toe point (JointRoles' toe, often a toe tip past a toe joint) and for the foot's yaw
-// (foot_yaw of ankle and ball, the ball being the foot joint's child toward the toe, which
-// the foot alone carries), and the turn of the source's ankle-to-ball and ball-to-toe vectors
-// since the previous frame (identity at a clip's first frame).
+// clip's first frame), in the take's world frame.
 struct FootReference {
   std::vector<Eigen::Vector3d> left, right;
-  std::vector<Eigen::Vector3d> left_toe, right_toe;
-  std::vector<double> left_yaw, right_yaw;
-  std::vector<Eigen::Quaterniond> left_foot_turn, right_foot_turn;
-  std::vector<Eigen::Quaterniond> left_toe_turn, right_toe_turn;
 };
-
-// The foot joint's child on the way to its toe point (the toe itself when it is the child),
-// or -1 without a toe.
-int foot_ball(const Skeleton& skeleton, int foot, int toe);
-
-// The heading of a foot on the ground: of the ankle-to-toe vector, radians (root_motion.h's
-// convention, 0 along +Z, positive toward +X).
-double foot_yaw(const Eigen::Vector3d& ankle, const Eigen::Vector3d& toe);
 
 // Cleans motion in place. Fails if contacts (or reference, when given) do not have one entry per
 // frame or params are bad; a skeleton without feet or leg chains is left as it is, with a warning.
@@ -85,14 +63,9 @@ Result<FootCleanupReport> clean_foot_skate(Motion& motion, const JointRoles& rol
 // How far planted feet slide: over every planted run of either foot, the largest distance of
 // the ankle from where it is in the run's first frame (ground plane only, or in 3D), less the
 // reference's own movement since then when given.
-// With the reference's toe steps and yaw steps it also gives what the path added to the toe
-// point's ground movement and to the foot's yaw, measured the same way (the yaw only in frames
-// where the foot is pitched less than 60 deg, where it has one).
 struct FootSlide {
   double max_m = 0;
   int runs = 0;
-  double toe_added_m = 0;
-  double yaw_added_deg = 0;
 };
 FootSlide measure_foot_slide(const Motion& motion, const JointRoles& roles,
                              const FootContacts& contacts, bool ground_only = true,

@@ -136,7 +136,7 @@ TEST_CASE("a mirrored left clip of the starter library moves like its right twin
     CHECK(mine.dz == Approx(own.dz).margin(1e-9));
     CHECK(mine.dtheta == Approx(-own.dtheta).margin(1e-9));
     // The generator's right clip is its own; the mirror of the left one goes where it goes.
-    CHECK(mine.dx == Approx(twin.dx).margin(0.1));
+    CHECK(mine.dx == Approx(twin.dx).margin(0.05));
     CHECK(mine.dtheta == Approx(twin.dtheta).margin(0.05));
   }
 }

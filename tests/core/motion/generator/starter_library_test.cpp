@@ -117,16 +117,12 @@ TEST_CASE("starter gaits plant their feet, lift them, swing the arms and bob",
     const size_t J = static_cast<size_t>(m.num_joints());
     const int hand[2] = {m.skeleton.find("LeftHand"), m.skeleton.find("RightHand")};
     const int foot[2] = {a.roles.left_foot, a.roles.right_foot};
-    const int ball[2] = {m.skeleton.find("LeftToeBase"), m.skeleton.find("RightToeBase")};
     const GaitSpec spec = specs_by_name().at(name);
     double lift = 0, arm_leg = 0;
     for (int side = 0; side < 2; ++side) {
-      // Frames in which the ankle (the foot flat) or the ball of the foot (the heel rising)
-      // does not move at all: the stance rolls from heel to toe without sliding.
-      int still = 0;
+      int still = 0;  // frames in which the foot does not move at all
       for (int f = 0; f + 1 < m.num_frames; ++f) {
-        const auto moved = [&](int j) { return (p[(f + 1) * J + j] - p[f * J + j]).norm(); };
-        still += std::min(moved(foot[side]), moved(ball[side])) < 1e-3 ? 1 : 0;
+        still += (p[(f + 1) * J + foot[side]] - p[f * J + foot[side]]).norm() < 1e-3 ? 1 : 0;
         lift = std::max(lift, p[f * J + foot[side]].y() - p[foot[side]].y());
         // Forward offsets from the pelvis, in the facing frame: the hand moves against the
         // same side's foot.
@@ -135,7 +131,7 @@ TEST_CASE("starter gaits plant their feet, lift them, swing the arms and bob",
         arm_leg += (p[f * J + hand[side]] - p[f * J]).dot(fwd) *
                    (p[f * J + foot[side]] - p[f * J]).dot(fwd);
       }
-      // Planted feet stay put through most of their stance (the heel strike pivots on the heel).
+      // Planted feet stay put through their stance (the stance fraction of the frames).
       CHECK(still >= static_cast<int>(0.8 * spec.duty * (m.num_frames - 1)) - 1);
       // The contact detector finds them planted too.
       const std::vector<uint8_t>& contact = side == 0 ? a.contacts.left : a.contacts.right;

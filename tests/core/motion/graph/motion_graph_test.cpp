@@ -237,24 +237,3 @@ TEST_CASE("the cmu_daz set forms a partly connected graph of its walks", "[motio
   CHECK(build_motion_graph(lib.poses, tight)->largest_component_size() < largest);
   CHECK(build_motion_graph(lib.poses, loose)->largest_component_size() > largest);
 }
-
-TEST_CASE("clips left out of the largest component say their nearest match each way",
-          "[motion][graph]") {
-  // 0 -> 1 -> 2 -> 0 is the component; clip 3 starts near clip 1's end (2.03 away from 2) and
-  // ends 0.5 from clip 2's start; clip 4 is another skeleton's.
-  const std::vector<ClipPoses> clips = {clip(0, 1), clip(1, 2), clip(2, 0), clip(2.3f, 2.5f),
-                                        clip(0, 1, 1)};
-  Result<MotionGraph> g = build_motion_graph(clips, {.threshold_m = 0.1});
-  REQUIRE(g.ok());
-  REQUIRE(g->largest_component_size() == 3);
-  const std::vector<LeftOut> left = explain_left_out(*g, clips);
-  REQUIRE(left.size() == 2);
-  CHECK(left[0].clip == 3);
-  CHECK(left[0].nearest_previous == 1);  // clip 1 ends at 2, clip 3 starts at 2.3
-  CHECK(left[0].previous_m == Approx(pose_distance(clips[1].end, clips[3].start)));
-  CHECK(left[0].previous_m > 0.1);
-  CHECK(left[0].nearest_next == 2);  // clip 3 ends at 2.5, clip 2 starts at 2
-  CHECK(left[0].next_m == Approx(pose_distance(clips[3].end, clips[2].start)));
-  CHECK(left[1].clip == 4);
-  CHECK(left[1].nearest_next == -1);  // no clip of its skeleton in the component
-}

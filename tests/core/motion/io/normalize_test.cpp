@@ -9,7 +9,6 @@
 #include "core/motion/base/forward_kinematics.h"
 #include "core/motion/base/joint_roles.h"
 #include "core/motion/base/root_motion.h"
-#include "core/motion/generator/starter_library.h"
 #include "core/motion/io/normalize.h"
 #include "tests/core/motion/motion_test_util.h"
 
@@ -100,9 +99,7 @@ TEST_CASE("stated units win over detection, and odd sizes are warned about",
   Result<NormalizeReport> g = normalize_motion(giant);
   REQUIRE(g.ok());
   REQUIRE_FALSE(giant.warnings.empty());
-  CHECK(giant.warnings.front().find("biped: cannot tell the units") == 0);
-  // ... and the take itself then measures as no person does.
-  CHECK_THAT(giant.warnings.back(), Catch::Contains("check the units (--units)"));
+  CHECK(giant.warnings.back().find("biped: cannot tell the units") == 0);
 }
 
 TEST_CASE("the up axis is detected and turned to +Y", "[motion][normalize]") {
@@ -250,38 +247,4 @@ TEST_CASE("joint names of real naming schemes are recognized", "[motion][normali
   CHECK(s.names[roles.left_toe] == "EndSite_LeftToeBase");
   CHECK(s.names[roles.left_leg_top] == "LeftUpLeg");
   CHECK(s.names[roles.head] == "Head");
-}
-
-TEST_CASE("forced wrong units or up axis are warned about, a plausible take is not",
-          "[motion][normalize]") {
-  // The starter walk is in metres, +Y up, at 1.2 m/s with 0.86 m legs.
-  GaitSpec walk;
-  for (const GaitSpec& g : starter_clip_specs()) {
-    if (g.name == "walk") walk = g;
-  }
-  walk.cycles = 3;
-  const auto warnings_with = [&](const NormalizeOptions& options) {
-    Motion m = make_gait_clip(walk);
-    REQUIRE(normalize_motion(m, options).ok());
-    std::string all;
-    for (const std::string& w : m.warnings) all += w + "\n";
-    return all;
-  };
-  CHECK(warnings_with({}).empty());
-  NormalizeOptions cm;
-  cm.units = LengthUnit::kCentimetres;  // legs of 8.6 mm
-  CHECK_THAT(warnings_with(cm), Catch::Contains("the legs measure 0.01 m") &&
-                                    Catch::Contains("check the units (--units)"));
-  NormalizeOptions cmu_as_metres;  // CMU units read as metres: a giant
-  cmu_as_metres.units = LengthUnit::kMetres;
-  Motion big = make_gait_clip(walk);
-  for (Eigen::Vector3d& o : big.skeleton.offsets) o /= metres_per(LengthUnit::kCmu);
-  for (Eigen::Vector3d& t : big.root_translations) t /= metres_per(LengthUnit::kCmu);
-  REQUIRE(normalize_motion(big, cmu_as_metres).ok());
-  REQUIRE(big.warnings.size() == 2);
-  CHECK_THAT(big.warnings[0], Catch::Contains("m/s, faster than a person runs"));
-  CHECK_THAT(big.warnings[1], Catch::Contains("check the units (--units)"));
-  NormalizeOptions z_up;
-  z_up.up_axis = 2;  // the walk lies down
-  CHECK_THAT(warnings_with(z_up), Catch::Contains("as if lying down; check the up axis (--up)"));
 }

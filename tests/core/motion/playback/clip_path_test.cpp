@@ -152,44 +152,12 @@ TEST_CASE("long walks over the starter graph are continuous with their feet plan
   }
 }
 
-TEST_CASE("across walk turns the cleanup holds the planted foot's rotation, not only its ankle",
-          "[motion][path]") {
-  const testing::LoadedLibrary& l = testing::starter();
-  // walk_turn_left_90 -> walk_turn_right_90 -> walk_turn_left_180 -> ... over graph edges.
-  std::vector<int> walk;
-  std::string previous;
-  auto linked = [&](int i, int j) {
-    const std::span<const int32_t> next = l.graph.successors(i);
-    return std::find(next.begin(), next.end(), j) != next.end();
-  };
-  for (int round = 0; round < 3; ++round) {
-    for (int k = 0; k < l.graph.num_clips() && walk.size() < 12; ++k) {
-      const std::string& file = l.lib.motions[l.ranges[k].motion].source;
-      if (file.find("walk_turn_") == std::string::npos || file == previous) continue;
-      if (!walk.empty() && !linked(walk.back(), k)) continue;
-      walk.push_back(k);
-      previous = file;
-    }
-  }
-  REQUIRE(walk.size() >= 4);
-  const testing::RawAndCleaned p =
-      testing::build_raw_and_cleaned(l.lib.motions, *path_of_clips(l.ranges, walk));
-  const FootSlide raw = testing::path_foot_slide(p.raw),
-                  clean = testing::path_foot_slide(p.cleaned);
-  INFO("toe added " << raw.toe_added_m << " -> " << clean.toe_added_m << " m, yaw added "
-                    << raw.yaw_added_deg << " -> " << clean.yaw_added_deg << " deg");
-  CHECK(raw.yaw_added_deg > 5);  // without the cleanup the feet do spin at the seams
-  CHECK(clean.toe_added_m <= 0.005);
-  CHECK(clean.yaw_added_deg <= 2);
-}
-
 TEST_CASE("real motion capture: transitions between takes are continuous and do not slide",
           "[motion][path][mocap]") {
   STYLEIRL_REQUIRE_MOCAP();
   const testing::LoadedLibrary l = testing::load_library({testing::mocap("cmu_daz")});
   int edges = 0;
   double worst_step = 0, before = 0, after = 0, worst_before = 0;
-  double toe_before = 0, yaw_before = 0, toe_after = 0, yaw_after = 0;
   std::vector<double> before_all;
   for (const auto& [i, j] : testing::cross_take_edges(l)) {
     const std::vector<int> pair = {i, j};
@@ -203,28 +171,15 @@ TEST_CASE("real motion capture: transitions between takes are continuous and do 
     before = testing::path_foot_slide(p.raw).max_m;
     before_all.push_back(before);
     worst_before = std::max(worst_before, before);
-    const FootSlide raw = testing::path_foot_slide(p.raw),
-                    cleaned = testing::path_foot_slide(p.cleaned);
-    toe_before = std::max(toe_before, raw.toe_added_m);
-    yaw_before = std::max(yaw_before, raw.yaw_added_deg);
-    after = std::max(after, cleaned.max_m);
-    toe_after = std::max(toe_after, cleaned.toe_added_m);
-    yaw_after = std::max(yaw_after, cleaned.yaw_added_deg);
+    after = std::max(after, testing::path_foot_slide(p.cleaned).max_m);
     ++edges;
   }
   std::sort(before_all.begin(), before_all.end());
   INFO(edges << " edges: joint step across / own, worst " << worst_step
              << "; foot slide before cleanup: median " << before_all[before_all.size() / 2]
-             << " m, worst " << worst_before << " m; after: worst " << after << " m; toe and yaw "
-             << "added, worst: " << toe_before << " m, " << yaw_before << " deg before cleanup, "
-             << toe_after << " m, " << yaw_after << " deg after");
+             << " m, worst " << worst_before << " m; after: worst " << after << " m");
   CHECK(edges > 100);
   CHECK(worst_step <= 1.5);
   CHECK(before_all[before_all.size() / 2] > 0.02);
   CHECK(after < 0.01);
-  // The cleanup removes most of the foot spin and toe sweep the blends add (issue 16 asks for
-  // 5 mm and 2 deg everywhere; not reached on every DAZ edge yet).
-  CHECK(toe_after < 0.25 * toe_before);
-  CHECK(yaw_after < yaw_before);
-  CHECK(toe_after <= 0.02);
 }

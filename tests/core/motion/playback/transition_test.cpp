@@ -93,7 +93,7 @@ TEST_CASE("across every cross-take edge of the starter graph the pose is continu
   CHECK(p90 <= 1.05);
   CHECK(worst <= 2.5);
   CHECK(worst_root <= 1.5);
-  CHECK(cut_jumps > edges / 10);  // without the blend many transitions would pop
+  CHECK(cut_jumps > edges / 5);  // without the blend many transitions would pop
 }
 
 TEST_CASE("the blend window is clamped to the next clip", "[motion][transition]") {
