@@ -7,22 +7,16 @@
 #include <sstream>
 
 #include "app/cli/cli.h"
+#include "tests/cli/cli_run.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-struct Run {
-  int code;
-  std::string out, err;
-};
+using Run = styleirl::testing::CliRun;
 
-Run run(std::vector<std::string> args) {
-  std::ostringstream out, err;
-  const int code = styleirl::cli::run(args, out, err);
-  return {code, out.str(), err.str()};
-}
+Run run(const std::vector<std::string>& args) { return styleirl::testing::run_cli(args); }
 
 const std::string kAssets = STYLEIRL_SOURCE_DIR "/assets";
 const std::string kMdp = kAssets + "/examples/gridworld.mdp.json";

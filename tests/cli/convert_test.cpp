@@ -9,6 +9,7 @@
 
 #include "app/cli/cli.h"
 #include "core/mdp/mdp_binary.h"
+#include "tests/cli/cli_run.h"
 #include "tests/core/mdp/temp_dir.h"
 
 using nlohmann::json;
@@ -16,16 +17,9 @@ using styleirl::testing::TempDir;
 
 namespace {
 
-struct Run {
-  int code;
-  std::string out, err;
-};
+using Run = styleirl::testing::CliRun;
 
-Run run(std::vector<std::string> args) {
-  std::ostringstream out, err;
-  const int code = styleirl::cli::run(args, out, err);
-  return {code, out.str(), err.str()};
-}
+Run run(const std::vector<std::string>& args) { return styleirl::testing::run_cli(args); }
 
 const std::string kMdp = STYLEIRL_SOURCE_DIR "/assets/examples/gridworld.mdp.json";
 const std::string kDemos = STYLEIRL_SOURCE_DIR "/assets/examples/gridworld.demos.json";

@@ -8,6 +8,7 @@
 
 #include "app/cli/cli.h"
 #include "core/motion/io/bvh_writer.h"
+#include "tests/cli/cli_run.h"
 #include "tests/core/motion/motion_test_util.h"
 
 using nlohmann::json;
@@ -15,23 +16,11 @@ using namespace styleirl;
 
 namespace {
 
-struct Run {
-  int code;
-  std::string out, err;
-};
+using Run = styleirl::testing::CliRun;
 
-Run run(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = cli::run(args, out, err);
-  return {code, out.str(), err.str()};
-}
+Run run(const std::vector<std::string>& args) { return styleirl::testing::run_cli(args); }
 
-std::vector<json> lines(const std::string& text) {
-  std::vector<json> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(json::parse(line));
-  return out;
-}
+std::vector<json> lines(const std::string& text) { return styleirl::testing::json_lines(text); }
 
 // A 2 s walk of the test biped along +Z at 1 m/s, written in centimetres.
 std::string write_walk(const testing::TempDir& dir, const std::string& name, double speed = 1) {

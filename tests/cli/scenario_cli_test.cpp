@@ -12,6 +12,7 @@
 #include "core/motion/graph/motion_library.h"
 #include "core/scenario/environment_json.h"
 #include "core/scenario/examples.h"
+#include "tests/cli/cli_run.h"
 #include "tests/core/mdp/temp_dir.h"
 #include "tests/core/scenario/scenario_test_util.h"
 
@@ -20,23 +21,11 @@ using namespace styleirl;
 
 namespace {
 
-struct Run {
-  int code;
-  std::string out, err;
-};
+using Run = styleirl::testing::CliRun;
 
-Run run(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = cli::run(args, out, err);
-  return {code, out.str(), err.str()};
-}
+Run run(const std::vector<std::string>& args) { return styleirl::testing::run_cli(args); }
 
-std::vector<json> lines(const std::string& text) {
-  std::vector<json> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(json::parse(line));
-  return out;
-}
+std::vector<json> lines(const std::string& text) { return styleirl::testing::json_lines(text); }
 
 const std::string kAssets = std::string(STYLEIRL_SOURCE_DIR) + "/assets";
 
