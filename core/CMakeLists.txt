@@ -86,7 +86,7 @@ styleirl_core_module(styleirl_scenario
   SOURCES scenario/environment.cpp scenario/environment_json.cpp scenario/clip_library.cpp
           scenario/scenario_mdp.cpp scenario/build_scenario.cpp scenario/explore.cpp
           scenario/map_space.cpp scenario/navigation_space.cpp scenario/examples.cpp
-          scenario/controllers.cpp
+          scenario/controllers.cpp scenario/text_file.cpp
   DEPS styleirl_solve styleirl_motion_graph styleirl_motion_playback
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 

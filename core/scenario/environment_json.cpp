@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/scenario/text_file.h"
+
 namespace styleirl {
 
 namespace {
@@ -195,12 +197,9 @@ Status read_environment(const Json& j, std::vector<std::string>* w, Environment&
 Result<Environment> parse_environment(const std::string& text, const std::string& source,
                                       std::vector<std::string>* warnings) {
   const std::string prefix = source + ": ";
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    return Error{prefix + "not valid JSON: " + e.what()};
-  }
+  Result<Json> parsed = scenario_detail::parse_json_text(text, prefix);
+  if (!parsed) return Error{parsed.error()};
+  Json& j = *parsed;
   std::vector<std::string> local;
   Environment env;
   Status s = read_environment(j, &local, env);
@@ -214,20 +213,10 @@ Result<Environment> parse_environment(const std::string& text, const std::string
 }
 
 Result<Environment> load_environment(const std::string& path, std::vector<std::string>* warnings) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return Error{path + ": is a directory, not a file"};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot open for reading"};
-  std::string text;
-  char buffer[65536];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<size_t>(in.gcount()));
-    if (text.size() > kMaxEnvironmentBytes) {
-      return Error{path + ": larger than the 16 MiB an environment file may be"};
-    }
-  }
-  if (text.empty()) return Error{path + ": the file is empty"};
-  return parse_environment(text, path, warnings);
+  Result<std::string> text = scenario_detail::read_text_file(
+      path, kMaxEnvironmentBytes, "the 16 MiB an environment file may be");
+  if (!text) return Error{text.error()};
+  return parse_environment(*text, path, warnings);
 }
 
 namespace {

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/scenario/text_file.h"
+
 namespace styleirl {
 
 Result<Trajectory> encode_example(const ScenarioMdp& mdp, const ScenarioExample& ex) {
@@ -144,12 +146,9 @@ Status read_example(const Json& j, const std::string& where, ScenarioExample& ex
 Result<ExampleSet> parse_examples(const std::string& text, const std::string& source,
                                   std::vector<std::string>* warnings) {
   const std::string prefix = source + ": ";
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    return Error{prefix + "not valid JSON: " + e.what()};
-  }
+  Result<Json> parsed = scenario_detail::parse_json_text(text, prefix);
+  if (!parsed) return Error{parsed.error()};
+  Json& j = *parsed;
   if (!j.is_object()) return Error{prefix + "the top level must be an object"};
   if (!j.contains("format") || j["format"] != kExamplesFormat) {
     return Error{prefix + "\"format\" must be \"" + kExamplesFormat + "\""};
@@ -176,12 +175,10 @@ Result<ExampleSet> parse_examples(const std::string& text, const std::string& so
 }
 
 Result<ExampleSet> load_examples(const std::string& path, std::vector<std::string>* warnings) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot open for reading"};
-  std::stringstream text;
-  text << in.rdbuf();
-  if (text.str().empty()) return Error{path + ": the file is empty"};
-  return parse_examples(text.str(), path, warnings);
+  Result<std::string> text = scenario_detail::read_text_file(path, kMaxExamplesBytes,
+                                                             "the 64 MiB an examples file may be");
+  if (!text) return Error{text.error()};
+  return parse_examples(*text, path, warnings);
 }
 
 std::string examples_to_json(const ExampleSet& set) {

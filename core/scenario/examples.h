@@ -57,6 +57,9 @@ struct EncodedExamples {
 };
 EncodedExamples encode_examples(const ScenarioMdp& mdp, std::span<const ScenarioExample> examples);
 
+// The largest examples file load_examples reads: 64 MiB (about a million steps of clip names).
+inline constexpr size_t kMaxExamplesBytes = size_t{64} << 20;
+
 Result<ExampleSet> parse_examples(const std::string& text, const std::string& source,
                                   std::vector<std::string>* warnings = nullptr);
 Result<ExampleSet> load_examples(const std::string& path,

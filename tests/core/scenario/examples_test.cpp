@@ -70,6 +70,24 @@ TEST_CASE("examples: written and read back equal, unknown keys warned", "[scenar
   CHECK(bad.error() == "ex.json: examples[0]: \"clips\" is empty");
 }
 
+TEST_CASE("examples: a folder, an empty file, a file past 64 MiB and bad JSON are refused",
+          "[scenario]") {
+  testing::TempDir dir;
+  auto error_of = [](const std::string& path) {
+    Result<ExampleSet> r = load_examples(path);
+    REQUIRE_FALSE(r.ok());
+    return r.error();
+  };
+  CHECK(error_of(dir.path().string()) == dir.path().string() + ": is a directory, not a file");
+  CHECK(error_of(dir.write("empty.json", "")) == dir.file("empty.json") + ": the file is empty");
+  CHECK(error_of(dir.file("missing.json")) ==
+        dir.file("missing.json") + ": cannot open for reading");
+  CHECK(error_of(dir.write("big.json", std::string(kMaxExamplesBytes + 1, ' '))) ==
+        dir.file("big.json") + ": larger than the 64 MiB an examples file may be");
+  CHECK(error_of(dir.write("bad.json", "{\"format\": "))
+            .rfind(dir.file("bad.json") + ": not valid JSON: ", 0) == 0);
+}
+
 TEST_CASE("examples: one recorded in an MDP replays in a rebuilt one", "[scenario]") {
   const auto m = build(testing::small_map());
   const Trajectory t = to_goal(*m);
