@@ -87,6 +87,7 @@ styleirl_core_module(styleirl_scenario
           scenario/scenario_mdp.cpp scenario/build_scenario.cpp scenario/explore.cpp
           scenario/map_space.cpp scenario/navigation_space.cpp scenario/examples.cpp
           scenario/controllers.cpp scenario/text_file.cpp
+          scenario/steering.cpp
   DEPS styleirl_solve styleirl_motion_graph styleirl_motion_playback
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
