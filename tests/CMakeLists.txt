@@ -245,6 +245,16 @@ studio_gui_tests(styleirl_studio_project_tests studio/studio_project_test.cpp
   aLockedProjectIsRefused unsavedChangesAreAskedAbout)
 
 # The binary: --screenshot writes a picture and exits 0; a bad option exits 2 naming it.
+# Drive mode and recording (issue 18): keyboard, virtual gamepad, input script, unplug, and a
+# child studio killed mid-recording and recovered.
+studio_gui_tests(styleirl_studio_drive_tests studio/drive_test.cpp
+  keyboardRecordingFollowsTheRuleAndReplays navigationStickSetsTheDesiredDirection
+  gamepadRecordingPausesWhenUnplugged scriptRecordingFollowsTheRule killedRecordingIsRecovered
+  driveBindingsAreInTheShortcutSheet)
+target_link_libraries(styleirl_studio_drive_tests PRIVATE SDL2::SDL2)
+target_compile_definitions(styleirl_studio_drive_tests PRIVATE
+  STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STYLEIRL_STUDIO_BIN="$<TARGET_FILE:styleirl-studio>")
+add_dependencies(styleirl_studio_drive_tests styleirl-studio)
 add_test(NAME "studio: binary takes a screenshot"
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/studio/screenshot_check.sh ${STYLEIRL_XVFB_RUN}
                  $<TARGET_FILE:styleirl-studio> ${CMAKE_CURRENT_BINARY_DIR}/studio_screenshot.png)

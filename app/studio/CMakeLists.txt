@@ -4,6 +4,11 @@ add_library(styleirl_studio_lib STATIC
   automation.cpp
   change_settings.cpp
   clip_browser_dock.cpp
+  drive_controller.cpp
+  drive_session.cpp
+  drive_worker.cpp
+  edit_examples.cpp
+  example_items.cpp
   environment_shapes.cpp
   environments_dock.cpp
   examples_dock.cpp
@@ -21,6 +26,8 @@ add_library(styleirl_studio_lib STATIC
   project_data.cpp
   project_document.cpp
   project_file.cpp
+  recording.cpp
+  recording_log.cpp
   section_dock.cpp
   studio_app.cpp
   studio_log.cpp
@@ -33,6 +40,7 @@ add_library(styleirl_studio_lib STATIC
 )
 set_target_properties(styleirl_studio_lib PROPERTIES AUTOMOC ON)
 target_link_libraries(styleirl_studio_lib PUBLIC styleirl_core styleirl_render_gl
+                      styleirl_studio_input
                       Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 target_compile_definitions(styleirl_studio_lib PRIVATE
   STYLEIRL_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

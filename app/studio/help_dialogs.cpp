@@ -16,7 +16,8 @@ namespace {
 QString tr(const char* text) { return QCoreApplication::translate("Help", text); }
 }  // namespace
 
-void show_shortcut_sheet(QWidget* parent, const QList<QAction*>& actions) {
+void show_shortcut_sheet(QWidget* parent, const QList<QAction*>& actions,
+                         const QList<QPair<QString, QString>>& extra) {
   QDialog dialog(parent);
   dialog.setWindowTitle(tr("Keyboard Shortcuts"));
   auto* table = new QTableWidget(&dialog);
@@ -34,6 +35,7 @@ void show_shortcut_sheet(QWidget* parent, const QList<QAction*>& actions) {
   rows.append({tr("Pan the camera"), tr("Right or middle drag")});
   rows.append({tr("Zoom"), tr("Mouse wheel")});
   rows.append({tr("Pick what is under the cursor"), tr("Left click")});
+  rows.append(extra);
   table->setRowCount(static_cast<int>(rows.size()));
   for (int i = 0; i < rows.size(); ++i) {
     table->setItem(i, 0, new QTableWidgetItem(rows[i].first));

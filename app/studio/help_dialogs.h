@@ -4,13 +4,16 @@
 // built on and of the data it ships.
 
 #include <QList>
+#include <QPair>
 
 class QAction;
 class QWidget;
 
 namespace styleirl::studio {
 
-void show_shortcut_sheet(QWidget* parent, const QList<QAction*>& actions);
+// extra: more (what, keys) rows, such as Drive mode's bindings.
+void show_shortcut_sheet(QWidget* parent, const QList<QAction*>& actions,
+                         const QList<QPair<QString, QString>>& extra = {});
 void show_about(QWidget* parent);
 // The About text (HTML), for the dialog and the tests.
 QString about_text();

@@ -9,6 +9,7 @@
 
 #include "app/studio/change_settings.h"
 #include "app/studio/clip_browser_dock.h"
+#include "app/studio/drive_controller.h"
 #include "app/studio/environments_dock.h"
 #include "app/studio/examples_dock.h"
 #include "app/studio/inspector_dock.h"
@@ -34,6 +35,7 @@ MainWindow::MainWindow(QWidget* parent)
   setObjectName(QStringLiteral("MainWindow"));
   setCentralWidget(viewport_);
   setDockNestingEnabled(true);
+  drive_ = new DriveController(this, viewport_, playback_, motion_, log_);
   create_actions();
   create_docks();
   create_menus();
@@ -45,6 +47,10 @@ MainWindow::MainWindow(QWidget* parent)
   busy_->hide();
   statusBar()->addWidget(status_label_, 1);
   statusBar()->addPermanentWidget(busy_);
+  auto* input_label = new QLabel(this);
+  input_label->setObjectName(QStringLiteral("InputLabel"));
+  statusBar()->addPermanentWidget(input_label);
+  connect(drive_, &DriveController::status, input_label, &QLabel::setText);
 
   connect(motion_, &MotionController::warning, log_, &StudioLog::warning);
   connect(motion_, &MotionController::busy_changed, busy_, &QWidget::setVisible);
@@ -118,6 +124,7 @@ void MainWindow::set_document(std::unique_ptr<ProjectDocument> doc) {
   const std::unique_ptr<ProjectDocument> old = std::move(doc_);
   doc_ = std::move(doc);
   ProjectDocument* d = doc_.get();
+  drive_->set_document(d);
   undo_dock_->set_stack(d->undo_stack());
   inspector_dock_->set_document(d);
   environments_dock_->show_items(d->data().environments);
@@ -126,6 +133,9 @@ void MainWindow::set_document(std::unique_ptr<ProjectDocument> doc) {
   actions_->bind_undo(d->undo_stack());
   connect(d, &ProjectDocument::modified_changed, this, &MainWindow::update_title);
   connect(d, &ProjectDocument::file_path_changed, this, &MainWindow::update_title);
+  connect(d, &ProjectDocument::section_changed, this, [this, d](Section s) {
+    if (s == Section::examples) examples_dock_->show_items(d->data().examples);
+  });
   connect(d, &ProjectDocument::settings_changed, this, [this](const ProjectSettings& s) {
     const bool wander_changed =
         s.wander_seed != applied_.wander_seed || s.wander_clips != applied_.wander_clips;
@@ -154,6 +164,7 @@ void MainWindow::on_item_selected(int section, int row) {
   if (row < 0 || row >= items.size()) return;
   inspector_dock_->show_item(items[row].name, items[row].json);
   if (s == Section::environments) {
+    drive_->set_environment(row);
     QStringList problems;
     viewport_->set_environment(environment_shapes(items[row].json, &problems));
     for (const QString& p : problems) log_->warning(p);

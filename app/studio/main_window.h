@@ -23,6 +23,7 @@ class QProgressBar;
 namespace styleirl::studio {
 
 class ClipBrowserDock;
+class DriveController;
 class EnvironmentsDock;
 class ExamplesDock;
 class InspectorDock;
@@ -62,6 +63,7 @@ class MainWindow : public QMainWindow {
   MotionController* motion() const { return motion_; }
   StudioLog* log() const { return log_; }
   ClipBrowserDock* clip_browser() const { return clips_dock_; }
+  DriveController* drive() const { return drive_; }
   QString last_error() const { return last_error_; }
   QMessageBox* error_box() const { return error_box_; }
   void reset_layout();
@@ -93,6 +95,7 @@ class MainWindow : public QMainWindow {
   Playback* playback_;
   MotionController* motion_;
   ViewportWidget* viewport_;
+  DriveController* drive_ = nullptr;
   PlaybackBar* playback_bar_ = nullptr;
   EnvironmentsDock* environments_dock_ = nullptr;
   ExamplesDock* examples_dock_ = nullptr;

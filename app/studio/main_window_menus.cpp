@@ -5,6 +5,7 @@
 #include <QSettings>
 
 #include "app/studio/clip_browser_dock.h"
+#include "app/studio/drive_controller.h"
 #include "app/studio/environments_dock.h"
 #include "app/studio/examples_dock.h"
 #include "app/studio/help_dialogs.h"
@@ -67,8 +68,9 @@ void MainWindow::create_actions() {
   a.show_state->setChecked(QSettings().value(QStringLiteral("view/show_state"), true).toBool());
   viewport_->set_show_state(a.show_state->isChecked());
   a.reset_layout = make(tr("&Reset Layout"), QKeySequence(), [this] { reset_layout(); });
-  a.shortcuts = make(tr("&Keyboard Shortcuts"), QKeySequence(Qt::Key_F1),
-                     [this] { show_shortcut_sheet(this, menu_actions()); });
+  a.shortcuts = make(tr("&Keyboard Shortcuts"), QKeySequence(Qt::Key_F1), [this] {
+    show_shortcut_sheet(this, menu_actions(), DriveController::bindings());
+  });
   a.about = make(tr("&About StyleIRL Studio"), QKeySequence(), [this] { show_about(this); });
   connect(playback_, &Playback::playing_changed, a.play,
           [&a](bool playing) { a.play->setText(playing ? tr("&Pause") : tr("&Play")); });
@@ -79,7 +81,9 @@ void MainWindow::create_actions() {
   }
 }
 
-QList<QAction*> MainWindow::menu_actions() const { return actions_->all(); }
+QList<QAction*> MainWindow::menu_actions() const {
+  return actions_->all() << drive_->record_action();
+}
 
 void MainWindow::create_menus() {
   Actions& a = *actions_;
@@ -104,6 +108,8 @@ void MainWindow::create_menus() {
   view->addActions({a.follow, a.show_state, a.reset_layout});
   QMenu* play = menuBar()->addMenu(tr("&Playback"));
   play->addActions({a.play, a.step, a.to_start});
+  play->addSeparator();
+  play->addAction(drive_->record_action());
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addActions({a.shortcuts, a.about});
 }

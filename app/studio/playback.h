@@ -46,6 +46,8 @@ class Playback : public QObject {
   void step_clip();
   void seek(double seconds);
   void set_speed(double speed);
+  // At the end: wrap to the start (the default) or wait there (a recording still growing).
+  void set_looping(bool on) { clock_.set_looping(on); }
   void tick();
 
  signals:

@@ -91,4 +91,37 @@ void ProjectDocument::apply_settings(const ProjectSettings& settings) {
   emit settings_changed(settings);
 }
 
+QVector<ProjectItem>& ProjectDocument::items(Section section) {
+  switch (section) {
+    case Section::environments:
+      return data_.environments;
+    case Section::examples:
+      return data_.examples;
+    case Section::styles:
+      break;
+  }
+  return data_.styles;
+}
+
+void ProjectDocument::insert_items(Section section, int row, const QVector<ProjectItem>& items) {
+  QVector<ProjectItem>& v = this->items(section);
+  Q_ASSERT(row >= 0 && row <= v.size());
+  for (qsizetype k = 0; k < items.size(); ++k) v.insert(row + k, items[k]);
+  emit section_changed(section);
+}
+
+void ProjectDocument::remove_items(Section section, int row, int count) {
+  QVector<ProjectItem>& v = items(section);
+  Q_ASSERT(row >= 0 && count >= 0 && row + count <= v.size());
+  v.remove(row, count);
+  emit section_changed(section);
+}
+
+void ProjectDocument::replace_item(Section section, int row, const ProjectItem& item) {
+  QVector<ProjectItem>& v = items(section);
+  Q_ASSERT(row >= 0 && row < v.size());
+  v[row] = item;
+  emit section_changed(section);
+}
+
 }  // namespace styleirl::studio

@@ -43,14 +43,20 @@ class ProjectDocument : public QObject {
 
   // Used by the undo commands only.
   void apply_settings(const ProjectSettings& settings);
+  // Used by the undo commands only: a section's entries (rows in range, names unique).
+  void insert_items(Section section, int row, const QVector<ProjectItem>& items);
+  void remove_items(Section section, int row, int count);
+  void replace_item(Section section, int row, const ProjectItem& item);
 
  signals:
   void settings_changed(const ProjectSettings& settings);
+  void section_changed(styleirl::studio::Section section);
   void modified_changed(bool modified);
   void file_path_changed(const QString& path);
 
  private:
   bool take_lock(const QString& path, QString* error);
+  QVector<ProjectItem>& items(Section section);
 
   ProjectData data_;
   QString file_path_;

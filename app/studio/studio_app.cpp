@@ -5,8 +5,10 @@
 #include <QApplication>
 #include <QFileInfo>
 #include <QSurfaceFormat>
+#include <QTimer>
 
 #include "app/studio/automation.h"
+#include "app/studio/drive_controller.h"
 #include "app/studio/main_window.h"
 #include "app/studio/studio_options.h"
 
@@ -67,6 +69,14 @@ int run_studio(int argc, char** argv) {
 
   MainWindow window;
   const bool automated = !o.screenshot.empty() || o.bench_frames > 0;
+  if (!o.input_script.empty()) {
+    Result<ScriptSource> script = ScriptSource::load(o.input_script);
+    if (!script) {
+      std::fprintf(stderr, "styleirl-studio: %s\n", script.error().c_str());
+      return 2;
+    }
+    window.drive()->set_script(std::make_unique<ScriptSource>(std::move(*script)));
+  }
   window.set_interactive(!automated);
   if (!o.project.empty() && !QFileInfo::exists(QString::fromStdString(o.project)) && automated) {
     std::fprintf(stderr, "styleirl-studio: %s: no such project file\n", o.project.c_str());
@@ -85,6 +95,10 @@ int run_studio(int argc, char** argv) {
     return 2;
   }
   window.show();
+  window.drive()->start_input();
+  if (o.recover || !automated) {
+    QTimer::singleShot(0, &window, [&window, ask = !o.recover] { window.drive()->recover(ask); });
+  }
   if (!o.screenshot.empty()) {
     start_screenshot(window, QString::fromStdString(o.screenshot), o.at_seconds);
   } else if (o.bench_frames > 0) {

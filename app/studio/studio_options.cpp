@@ -60,7 +60,7 @@ bool is_qt_option(const std::string& arg) {
 
 const char* studio_usage() {
   return "usage: styleirl-studio [PROJECT] [--environment NAME] [--screenshot FILE "
-         "[--at SECONDS]] [--bench-frames N] [Qt options]";
+         "[--at SECONDS]] [--bench-frames N] [--input-script FILE] [--recover] [Qt options]";
 }
 
 ParsedOptions parse_studio_options(int argc, const char* const* argv) {
@@ -93,6 +93,12 @@ ParsedOptions parse_studio_options(int argc, const char* const* argv) {
           o.bench_frames > 100000) {
         return {{}, "--bench-frames needs a number of frames from 1 to 100000"};
       }
+    } else if (arg == "--input-script") {
+      if (!value(o.input_script) || o.input_script.empty()) {
+        return {{}, "--input-script needs a FILE"};
+      }
+    } else if (arg == "--recover") {
+      o.recover = true;
     } else if (is_qt_option(arg)) {
       o.qt_args.push_back(arg);
       if (qt_option_takes_value(arg)) {

@@ -2,11 +2,13 @@
 // The studio's own command line, parsed before QApplication exists (QApplication then takes
 // Qt's options, such as -style and -platform, from what is left):
 //   styleirl-studio [PROJECT] [--environment NAME] [--screenshot FILE [--at SECONDS]]
-//                   [--bench-frames N]
+//                   [--bench-frames N] [--input-script FILE] [--recover]
 // --screenshot renders the main window once the preview plays, at SECONDS into it, writes
 // FILE (PNG) and exits; --environment shows that environment of the project (exit 2 when it
 // has none of that name); --bench-frames draws N frames in a 1280x720 viewport and prints one
-// JSON line (fps, frame_ms_p50, frame_ms_p95) before exiting.
+// JSON line (fps, frame_ms_p50, frame_ms_p95) before exiting. --input-script drives Drive mode
+// from a script of timed inputs (docs/input.md); --recover takes back a crashed run's
+// recordings without asking.
 
 #include <optional>
 #include <string>
@@ -20,6 +22,8 @@ struct StudioOptions {
   std::string environment;  // empty: the project's first
   double at_seconds = 1.0;
   int bench_frames = 0;
+  std::string input_script;  // --input-script: an input source read with the pad and keyboard
+  bool recover = false;      // --recover: recover abandoned recordings without asking
   bool help = false;
   std::vector<std::string> qt_args;  // argv[0] and what is Qt's
 };

@@ -1,0 +1,41 @@
+#include "app/studio/example_items.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSet>
+
+namespace styleirl::studio {
+
+ProjectItem example_item(const ScenarioExample& example) {
+  ExampleSet set;
+  set.examples.push_back(example);
+  const QJsonDocument doc =
+      QJsonDocument::fromJson(QByteArray::fromStdString(examples_to_json(set)));
+  const QJsonObject json = doc.object().value(QLatin1String("examples")).toArray().at(0).toObject();
+  return ProjectItem{QString::fromStdString(example.name), json};
+}
+
+std::optional<ScenarioExample> item_example(const ProjectItem& item, QString* error) {
+  QJsonObject set;
+  set.insert(QLatin1String("format"), QLatin1String(kExamplesFormat));
+  set.insert(QLatin1String("examples"), QJsonArray{item.json});
+  const std::string text = QJsonDocument(set).toJson(QJsonDocument::Compact).toStdString();
+  Result<ExampleSet> parsed = parse_examples(text, "example '" + item.name.toStdString() + "'");
+  if (!parsed || parsed->examples.size() != 1) {
+    if (error) *error = QString::fromStdString(parsed ? "not one example" : parsed.error());
+    return std::nullopt;
+  }
+  return parsed->examples.front();
+}
+
+QString unused_name(const QVector<ProjectItem>& items, const QString& base) {
+  QSet<QString> used;
+  for (const ProjectItem& i : items) used.insert(i.name);
+  if (!used.contains(base)) return base;
+  for (int n = 2;; ++n) {
+    const QString name = QStringLiteral("%1 %2").arg(base).arg(n);
+    if (!used.contains(name)) return name;
+  }
+}
+
+}  // namespace styleirl::studio
