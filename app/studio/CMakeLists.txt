@@ -2,6 +2,7 @@
 # library so the tests can drive it; styleirl-studio is main.cpp on top of it.
 add_library(styleirl_studio_lib STATIC
   automation.cpp
+  autosave.cpp
   change_settings.cpp
   clip_browser_dock.cpp
   drive_controller.cpp

@@ -4,6 +4,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QKeyEvent>
 #include <QLabel>
@@ -11,6 +12,7 @@
 #include <QStandardPaths>
 #include <QTimer>
 
+#include "app/studio/autosave.h"
 #include "app/studio/edit_examples.h"
 #include "app/studio/example_items.h"
 #include "app/studio/motion_controller.h"
@@ -82,6 +84,8 @@ DriveController::DriveController(QWidget* window, ViewportWidget* viewport, Play
   connect(record_, &QAction::triggered, this, &DriveController::toggle_recording);
   window->addAction(record_);
 
+  autosave_ = new Autosave(recovery_folder(), this);
+  connect(autosave_, &Autosave::failed, log_, &StudioLog::warning);
   hud_ = new QLabel(viewport);
   hud_->setObjectName(QStringLiteral("DriveHud"));
   hud_->setStyleSheet(
@@ -107,6 +111,16 @@ DriveController::DriveController(QWidget* window, ViewportWidget* viewport, Play
         stop_recording();
       },
       Qt::QueuedConnection);
+  connect(motion_, &MotionController::library_changed, this, [this](const LoadedMotionPtr& m) {
+    if (!start_when_built_) return;
+    if (m) {
+      request_mdp();
+    } else {
+      start_when_built_ = false;
+      log_->error(tr("Cannot drive: the project's motion library could not be loaded"));
+      set_mode(Mode::preview);
+    }
+  });
   auto* tick = new QTimer(this);
   tick->setInterval(10);
   tick->setTimerType(Qt::PreciseTimer);
@@ -155,6 +169,7 @@ void DriveController::set_document(ProjectDocument* doc) {
     set_mode(Mode::preview);
   }
   doc_ = doc;
+  autosave_->set_document(doc);
   env_row_ = -1;
   start_when_built_ = false;
   // Once the window shows, the viewport has the keys: a designer can drive at once.
@@ -189,8 +204,8 @@ void DriveController::request_mdp() {
     return;
   }
   if (!motion_->motion()) {
-    log_->warning(tr("The motion library is not loaded yet: nothing to drive"));
-    start_when_built_ = false;
+    // Loading: the recording starts once the library is in (library_changed).
+    if (start_when_built_) set_mode(Mode::drive);
     return;
   }
   const ProjectItem& env = doc_->data().environments[env_row_];
@@ -391,6 +406,13 @@ bool DriveController::eventFilter(QObject* watched, QEvent* event) {
 
 int DriveController::recover(bool ask) {
   if (!doc_) return 0;
+  const QFileInfo copy(autosave_->copy_path(*doc_));
+  if (copy.exists() && !doc_->file_path().isEmpty() &&
+      copy.lastModified() > QFileInfo(doc_->file_path()).lastModified()) {
+    log_->warning(tr("An autosaved copy of %1 is newer than the file: %2 (File > Open it to get "
+                     "the unsaved changes back)")
+                      .arg(doc_->display_name(), copy.filePath()));
+  }
   int recovered = 0;
   for (AbandonedJournal& j : findAbandonedJournals(recovery_folder())) {
     if (!j.contents) {

@@ -33,6 +33,7 @@ class QLabel;
 
 namespace styleirl::studio {
 
+class Autosave;
 class MotionController;
 class Playback;
 class ProjectDocument;
@@ -70,6 +71,7 @@ class DriveController : public QObject {
   KeyboardSource* keyboard() { return &keyboard_; }
   InputPoller* poller() { return poller_.get(); }
   QAction* record_action() const { return record_; }
+  Autosave* autosave() const { return autosave_; }
   QString input_description() const { return input_text_; }
   QString hud_text() const;
 
@@ -85,7 +87,8 @@ class DriveController : public QObject {
 
   // Recordings a crashed run left in the recovery folder: those of this project are offered
   // (ask: a question box; else taken at once) and added by one undo command each, with a notice;
-  // others are left for their own project. Returns how many were recovered.
+  // others are left for their own project. An autosaved copy of the project newer than its file
+  // is named in a notice. Returns how many recordings were recovered.
   int recover(bool ask);
 
   // The key bindings of the two modes, for the shortcut sheet.
@@ -133,6 +136,7 @@ class DriveController : public QObject {
   QElapsedTimer build_seconds_;
 
   DriveSession session_;
+  Autosave* autosave_ = nullptr;
   Mode mode_ = Mode::preview;
   QAction* record_ = nullptr;
   QLabel* hud_ = nullptr;

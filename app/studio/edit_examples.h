@@ -6,7 +6,10 @@
 #include <QUndoCommand>
 #include <QVector>
 
+#include <vector>
+
 #include "app/studio/project_data.h"
+#include "core/scenario/scenario_mdp.h"
 
 namespace styleirl::studio {
 
@@ -54,5 +57,15 @@ class ReplaceExample : public QUndoCommand {
 // A rename as a command, or nullptr with *error set (a row out of range, a name empty or
 // taken by another example).
 QUndoCommand* rename_example(ProjectDocument* doc, int row, const QString& name, QString* error);
+
+// Trim and split replay the example in its environment's MDP (mdp must be that environment's),
+// so a piece that starts mid-way gets the start pose of the state it starts in.
+// Keeps clips [first, last) (0-based): at least one, within the example.
+QUndoCommand* trim_example(ProjectDocument* doc, int row, const ScenarioMdp& mdp, int first,
+                           int last, QString* error);
+// Splits into pieces at the given clip indices (each inside, increasing): "name", "name 2", ...
+// (as the paper sliced its minute-long examples).
+QUndoCommand* split_example(ProjectDocument* doc, int row, const ScenarioMdp& mdp,
+                            const std::vector<int>& at, QString* error);
 
 }  // namespace styleirl::studio

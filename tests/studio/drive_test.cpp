@@ -239,8 +239,7 @@ class DriveTest : public QObject {
     for (const RecordedStep& r : steps) {
       if (!checked && r.input.x == 1.0f) {
         const double want = wrap_angle(stick_heading(1, 0, yaw) - facing);
-        QVERIFY(std::abs(wrap_angle(steering_direction(m, r.state, 0) - want)) <=
-                slot / 2 + 1e-9);
+        QVERIFY(std::abs(wrap_angle(steering_direction(m, r.state, 0) - want)) <= slot / 2 + 1e-9);
         QVERIFY(r.new_piece || r.state == steps.front().state);
         checked = true;
       }
@@ -321,7 +320,7 @@ class DriveTest : public QObject {
     QVERIFY(w);
     DriveController* d = w->drive();
     Result<ScriptSource> script = ScriptSource::parse(
-        "0.1 record\n0.3 dir=0,1\n3.0 dir=-1,1\n5.0 dir=-1,1 record\n5.2 dir=-1,1\n", "drive.txt");
+        "0.1 record\n1.5 dir=0,1\n4.0 dir=-1,1\n6.0 dir=-1,1 record\n8.0 dir=-1,1\n", "drive.txt");
     QVERIFY(script.ok());
     d->set_script(std::make_unique<ScriptSource>(std::move(*script)));
     QSignalSpy stopped(d, &DriveController::recording_stopped);
@@ -348,7 +347,7 @@ class DriveTest : public QObject {
     QVERIFY(!project.isEmpty());
     const QString recovery = dir.filePath(QStringLiteral("recovery"));
     const QString script = write_file(dir, QStringLiteral("drive.txt"),
-                                      "0.2 record\n0.4 dir=0,1\n3.0 dir=1,1\n6.0 dir=-1,1\n");
+                                      "0.2 record\n2.5 dir=0,1\n5.0 dir=1,1\n8.0 dir=-1,1\n");
     QProcess child;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("STYLEIRL_RECOVERY_DIR"), recovery);
@@ -359,7 +358,9 @@ class DriveTest : public QObject {
                 {project, QStringLiteral("--environment"), QStringLiteral("Open map"),
                  QStringLiteral("--input-script"), script});
     QVERIFY(child.waitForStarted());
-    // Kill it once the journal holds six steps (two header lines before them).
+    // Kill it once the journal holds six steps (two header lines before them). The script holds
+    // record for seconds: a studio starting on a busy machine may not poll for a while, and a
+    // script is read at the time of each poll.
     auto journal_lines = [&] {
       const QStringList files = QDir(recovery).entryList({QStringLiteral("*.journal")});
       if (files.isEmpty()) return 0;
