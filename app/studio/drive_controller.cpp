@@ -83,6 +83,15 @@ DriveController::DriveController(QWidget* window, ViewportWidget* viewport, Play
   record_->setShortcutContext(Qt::WindowShortcut);
   connect(record_, &QAction::triggered, this, &DriveController::toggle_recording);
   window->addAction(record_);
+  take_over_ = new QAction(tr("&Take Over Here"), window);
+  take_over_->setObjectName(QStringLiteral("TakeOver"));
+  take_over_->setShortcut(QKeySequence(Qt::Key_T));
+  take_over_->setShortcutContext(Qt::WindowShortcut);
+  connect(take_over_, &QAction::triggered, this, &DriveController::take_over);
+  window->addAction(take_over_);
+  connect(playback_, &Playback::path_changed, this, [this] {
+    if (playback_->path().get() != shown_path_) shown_mdp_.reset();
+  });
 
   autosave_ = new Autosave(recovery_folder(), this);
   connect(autosave_, &Autosave::failed, log_, &StudioLog::warning);
@@ -261,6 +270,24 @@ bool DriveController::start_recording_from(const ScenarioMdpPtr& mdp, StateId st
   return begin(mdp, state);
 }
 
+void DriveController::set_shown_trajectory(const ScenarioMdpPtr& mdp, const Trajectory& t) {
+  shown_mdp_ = mdp;
+  shown_ = t;
+  shown_path_ = playback_->path().get();
+}
+
+bool DriveController::take_over() {
+  if (session_.active()) return false;
+  const int k = playback_->current_clip();
+  if (!shown_mdp_ || playback_->clock().playing() || k < 0 ||
+      k >= static_cast<int>(shown_.steps.size())) {
+    log_->warning(tr("Take over: pause the preview where you want to take over first"));
+    return false;
+  }
+  log_->info(tr("Taking over at clip %1").arg(k + 1));
+  return start_recording_from(shown_mdp_, shown_.steps[static_cast<size_t>(k)].state);
+}
+
 bool DriveController::begin(const ScenarioMdpPtr& mdp, StateId state) {
   if (!doc_) return false;
   QString name;
@@ -286,7 +313,10 @@ void DriveController::stop_recording() {
   if (!session_.active()) return;
   const QString name = session_.name();
   const int steps = static_cast<int>(session_.recording()->steps().size());
+  const ScenarioMdpPtr rec_mdp = session_.recording()->mdp_ptr();
+  const Trajectory shown = session_.recording()->playback_trajectory();
   const std::vector<ScenarioExample> examples = session_.end();
+  set_shown_trajectory(rec_mdp, shown);
   QVector<ProjectItem> items;
   QVector<ProjectItem> taken = doc_->data().examples;
   for (const ScenarioExample& e : examples) {
@@ -468,6 +498,7 @@ QList<QPair<QString, QString>> DriveController::bindings() {
       {tr("Drive: run"), tr("Shift, or the pad's west button [X] or right shoulder")},
       {tr("Drive: jump"), tr("Space, or the pad's south button [A]")},
       {tr("Drive: stop"), tr("the pad's east button [B]")},
+      {tr("Take over from the paused preview (records from the clip shown)"), tr("T")},
       {tr("Preview: play / pause"), tr("Space (outside Drive mode)")},
   };
 }

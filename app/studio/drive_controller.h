@@ -71,6 +71,7 @@ class DriveController : public QObject {
   KeyboardSource* keyboard() { return &keyboard_; }
   InputPoller* poller() { return poller_.get(); }
   QAction* record_action() const { return record_; }
+  QAction* take_over_action() const { return take_over_; }
   Autosave* autosave() const { return autosave_; }
   QString input_description() const { return input_text_; }
   QString hud_text() const;
@@ -83,6 +84,13 @@ class DriveController : public QObject {
   // Take-over: starts recording from `state` of mdp (the preview's state), which must be this
   // environment's MDP. False with the reason logged when it cannot start.
   bool start_recording_from(const ScenarioMdpPtr& mdp, StateId state);
+  // What the playback shows, in MDP terms, so take-over knows the state of each clip: the
+  // preview's rollout (the scenario worker's) or the last recording. Cleared when another path
+  // plays.
+  void set_shown_trajectory(const ScenarioMdpPtr& mdp, const Trajectory& t);
+  // T: with the playback paused on a shown trajectory, records from the state its current clip
+  // starts in. False (logged) when there is none.
+  bool take_over();
   void stop_recording();
 
   // Recordings a crashed run left in the recovery folder: those of this project are offered
@@ -139,6 +147,10 @@ class DriveController : public QObject {
   Autosave* autosave_ = nullptr;
   Mode mode_ = Mode::preview;
   QAction* record_ = nullptr;
+  QAction* take_over_ = nullptr;
+  ScenarioMdpPtr shown_mdp_;
+  Trajectory shown_;
+  const void* shown_path_ = nullptr;  // the playback's path when shown_ was set
   QLabel* hud_ = nullptr;
   QString next_clip_;
   bool next_chosen_ = false;

@@ -82,7 +82,7 @@ void MainWindow::create_actions() {
 }
 
 QList<QAction*> MainWindow::menu_actions() const {
-  return actions_->all() << drive_->record_action();
+  return actions_->all() << drive_->record_action() << drive_->take_over_action();
 }
 
 void MainWindow::create_menus() {
@@ -109,7 +109,7 @@ void MainWindow::create_menus() {
   QMenu* play = menuBar()->addMenu(tr("&Playback"));
   play->addActions({a.play, a.step, a.to_start});
   play->addSeparator();
-  play->addAction(drive_->record_action());
+  play->addActions({drive_->record_action(), drive_->take_over_action()});
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addActions({a.shortcuts, a.about});
 }

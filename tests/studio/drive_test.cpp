@@ -394,6 +394,40 @@ class DriveTest : public QObject {
     QVERIFY(findAbandonedJournals(recovery).empty());
   }
 
+  void takeOverFromThePausedPreview() {
+    MainWindow* w = open(QStringLiteral("Open map"));
+    QVERIFY(w);
+    DriveController* d = w->drive();
+    ViewportWidget* v = w->viewport();
+    QTest::keyClick(v, Qt::Key_R);
+    QTRY_VERIFY_WITH_TIMEOUT(d->recording(), 30000);
+    QTest::keyPress(v, Qt::Key_W);
+    QTRY_VERIFY_WITH_TIMEOUT(steps_of(d) >= 6, 60000);
+    QTest::keyRelease(v, Qt::Key_W);
+    const std::vector<Trajectory> pieces = d->session()->recording()->pieces();
+    QTest::keyClick(v, Qt::Key_R);
+    QVERIFY(!d->recording());
+    QVERIFY(!d->take_over());  // playing: nothing to take over from yet
+    // Pause the recording's playback inside its fourth clip and take over there.
+    w->playback()->pause();
+    const ClipPath& path = *w->playback()->path();
+    w->playback()->seek(path.clip_start(3) / path.motion().fps + 0.05);
+    QCOMPARE(w->playback()->current_clip(), 3);
+    QTest::keyClick(v, Qt::Key_T);
+    QVERIFY(d->recording());
+    const StateId from = pieces.front().steps[3].state;
+    QCOMPARE(d->session()->recording()->start(), from);
+    QTRY_VERIFY_WITH_TIMEOUT(steps_of(d) >= 3, 60000);
+    const std::vector<Trajectory> correction = d->session()->recording()->pieces();
+    QTest::keyClick(v, Qt::Key_R);
+    QCOMPARE(correction.front().steps.front().state, from);
+    const ScenarioMdp& m = *d->mdp();
+    std::optional<ScenarioExample> ex = item_example(w->document()->data().examples.back());
+    QVERIFY(ex.has_value());
+    QVERIFY(ex->start == decode_trajectory(m, correction.front(), "").start);
+    check_replay(m, {w->document()->data().examples.back()}, correction);
+  }
+
   void driveBindingsAreInTheShortcutSheet() {
     MainWindow* w = open(QStringLiteral("Open map"));
     QVERIFY(w);
