@@ -5,6 +5,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QJsonDocument>
 #include <QKeyEvent>
 #include <QLabel>
@@ -89,6 +90,36 @@ DriveController::DriveController(QWidget* window, ViewportWidget* viewport, Play
   take_over_->setShortcutContext(Qt::WindowShortcut);
   connect(take_over_, &QAction::triggered, this, &DriveController::take_over);
   window->addAction(take_over_);
+  rename_example_ = new QAction(tr("Re&name Example…"), window);
+  rename_example_->setObjectName(QStringLiteral("RenameExample"));
+  rename_example_->setShortcut(QKeySequence(Qt::Key_F2));
+  connect(rename_example_, &QAction::triggered, this, [this] {
+    if (!doc_ || example_row_ < 0 || example_row_ >= doc_->data().examples.size()) return;
+    bool ok = false;
+    const QString name =
+        QInputDialog::getText(window_, tr("Rename Example"), tr("Name:"), QLineEdit::Normal,
+                              doc_->data().examples[example_row_].name, &ok);
+    if (!ok) return;
+    QString error;
+    if (QUndoCommand* c = rename_example(doc_, example_row_, name, &error)) {
+      doc_->undo_stack()->push(c);
+    } else {
+      log_->warning(tr("Cannot rename the example: %1").arg(error));
+    }
+  });
+  delete_example_ = new QAction(tr("&Delete Example"), window);
+  delete_example_->setObjectName(QStringLiteral("DeleteExample"));
+  delete_example_->setShortcut(QKeySequence::Delete);
+  connect(delete_example_, &QAction::triggered, this, [this] {
+    if (!doc_ || example_row_ < 0 || example_row_ >= doc_->data().examples.size()) return;
+    doc_->undo_stack()->push(new DeleteExample(doc_, example_row_));
+    example_row_ = -1;
+  });
+  for (QAction* a : {rename_example_, delete_example_}) {
+    a->setShortcutContext(Qt::WindowShortcut);
+    a->setEnabled(false);
+    window->addAction(a);
+  }
   connect(playback_, &Playback::path_changed, this, [this] {
     if (playback_->path().get() != shown_path_) shown_mdp_.reset();
   });
@@ -179,10 +210,22 @@ void DriveController::set_document(ProjectDocument* doc) {
   }
   doc_ = doc;
   autosave_->set_document(doc);
+  set_example(-1);
+  if (doc) {
+    connect(doc, &ProjectDocument::section_changed, this, [this](Section s) {
+      if (s == Section::examples) set_example(-1);  // the rows moved: select again
+    });
+  }
   env_row_ = -1;
   start_when_built_ = false;
   // Once the window shows, the viewport has the keys: a designer can drive at once.
   QTimer::singleShot(0, viewport_, [v = viewport_] { v->setFocus(Qt::OtherFocusReason); });
+}
+
+void DriveController::set_example(int row) {
+  example_row_ = row;
+  rename_example_->setEnabled(row >= 0);
+  delete_example_->setEnabled(row >= 0);
 }
 
 void DriveController::set_environment(int row) {

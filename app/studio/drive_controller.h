@@ -61,6 +61,9 @@ class DriveController : public QObject {
 
   void set_document(ProjectDocument* doc);
   void set_environment(int row);  // the environments dock's selection
+  void set_example(int row);      // the examples dock's selection (Rename, Delete)
+  QAction* rename_example_action() const { return rename_example_; }
+  QAction* delete_example_action() const { return delete_example_; }
   // The environment's MDP has been built (for tests and the integrator's cache).
   ScenarioMdpPtr mdp() const { return mdp_; }
 
@@ -148,6 +151,9 @@ class DriveController : public QObject {
   Mode mode_ = Mode::preview;
   QAction* record_ = nullptr;
   QAction* take_over_ = nullptr;
+  QAction* rename_example_ = nullptr;
+  QAction* delete_example_ = nullptr;
+  int example_row_ = -1;
   ScenarioMdpPtr shown_mdp_;
   Trajectory shown_;
   const void* shown_path_ = nullptr;  // the playback's path when shown_ was set

@@ -163,6 +163,7 @@ void MainWindow::on_item_selected(int section, int row) {
   const QVector<ProjectItem>& items = doc_->data().section(s);
   if (row < 0 || row >= items.size()) return;
   inspector_dock_->show_item(items[row].name, items[row].json);
+  if (s == Section::examples) drive_->set_example(row);
   if (s == Section::environments) {
     drive_->set_environment(row);
     QStringList problems;
@@ -201,6 +202,7 @@ void MainWindow::show_error(const QString& title, const QString& text) {
 void MainWindow::reset_layout() { restoreState(default_state_); }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  drive_->stop_recording();  // a recording still running becomes an example before the save
   if (interactive_ && !maybe_save()) {
     event->ignore();
     return;

@@ -97,6 +97,8 @@ void MainWindow::create_menus() {
   file->addAction(a.quit);
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   edit->addActions({a.undo, a.redo});
+  edit->addSeparator();
+  edit->addActions({drive_->rename_example_action(), drive_->delete_example_action()});
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* d :
        std::initializer_list<QDockWidget*>{environments_dock_, examples_dock_, styles_dock_,

@@ -24,6 +24,7 @@
 
 #include "app/studio/drive_controller.h"
 #include "app/studio/example_items.h"
+#include "app/studio/examples_dock.h"
 #include "app/studio/input/recording_journal.h"
 #include "app/studio/main_window.h"
 #include "app/studio/motion_controller.h"
@@ -426,6 +427,17 @@ class DriveTest : public QObject {
     QVERIFY(ex.has_value());
     QVERIFY(ex->start == decode_trajectory(m, correction.front(), "").start);
     check_replay(m, {w->document()->data().examples.back()}, correction);
+
+    // Edit > Delete Example removes the selected one, as an undo step.
+    const qsizetype n = w->document()->data().examples.size();
+    QVERIFY(!d->delete_example_action()->isEnabled());
+    w->findChild<ExamplesDock*>()->select(static_cast<int>(n - 1));
+    QVERIFY(d->delete_example_action()->isEnabled());
+    d->delete_example_action()->trigger();
+    QCOMPARE(w->document()->data().examples.size(), n - 1);
+    QVERIFY(w->document()->undo_stack()->undoText().startsWith(QStringLiteral("Delete")));
+    w->document()->undo_stack()->undo();
+    QCOMPARE(w->document()->data().examples.size(), n);
   }
 
   void driveBindingsAreInTheShortcutSheet() {
