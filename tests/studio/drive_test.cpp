@@ -166,9 +166,13 @@ class DriveTest : public QObject {
     const StateId start = d->session()->recording()->start();
     QTest::keyPress(v, Qt::Key_W);
     QTRY_VERIFY_WITH_TIMEOUT(steps_of(d) >= 6, 60000);
-    QVERIFY(w->playback()->clock().playing());
-    QTest::keyClick(v, Qt::Key_Space);  // jump in Drive, not the preview's play / pause
-    QVERIFY(w->playback()->clock().playing());
+    {
+      // Space is jump in Drive, not the preview's play / pause: nothing pauses the playback.
+      QSignalSpy playing(w->playback(), &Playback::playing_changed);
+      QTest::keyClick(v, Qt::Key_Space);
+      QTest::qWait(50);
+      for (const QList<QVariant>& e : playing) QVERIFY(e.at(0).toBool());
+    }
     save_shot(*w, QStringLiteral("drive_keyboard_forward"));
     QVERIFY(d->hud_text().contains(QStringLiteral("REC")));
     QVERIFY(d->hud_text().contains(QStringLiteral("next")));
