@@ -1,5 +1,6 @@
 #include "core/scenario/steering.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/motion/base/root_motion.h"
@@ -10,16 +11,19 @@ namespace {
 
 constexpr double kDegrees = 180.0 / M_PI;
 
-// The ground speed over the clip's second half (the gait it leaves the character in: a start
-// ends fast, a stop ends still), scaled as the warp scales the whole clip's travel.
-double exit_speed(const LibraryClipInfo& clip, const Displacement& target) {
+// The ground speed over the clip's first or second half (the gait it takes the character from
+// or leaves it in: a start ends fast, a stop ends still), scaled as the warp scales the whole
+// clip's travel.
+double half_speed(const LibraryClipInfo& clip, const Displacement& target, bool second) {
   const size_t n = clip.path.size();
   if (n < 3 || clip.tags.seconds <= 0) return 0.0;
-  const double half =
-      clip.tags.seconds * static_cast<double>(n - 1 - (n - 1) / 2) / static_cast<double>(n - 1);
+  const size_t mid = (n - 1) / 2;
+  const double frames = static_cast<double>(second ? n - 1 - mid : mid);
+  const double seconds = clip.tags.seconds * frames / static_cast<double>(n - 1);
   const double own = clip.path.back().norm();
   const double scale = own > 1e-6 ? std::hypot(target.dx, target.dz) / own : 1.0;
-  return (clip.path.back() - clip.path[(n - 1) / 2]).norm() * scale / half;
+  const Eigen::Vector2d d = second ? clip.path.back() - clip.path[mid] : clip.path[mid];
+  return seconds > 0 ? d.norm() * scale / seconds : 0.0;
 }
 
 double tag_cost(const ClipTags& tags, const SteeringInput& in, const SteeringParams& p) {
@@ -44,7 +48,7 @@ std::vector<ClipScore> score_clips(const ScenarioMdp& mdp, StateId s, const Stee
     if (!l) continue;  // the goal's stay
     const LibraryClipInfo& info = mdp.clip(l->clip);
     const Displacement& t = l->target;
-    const double speed = exit_speed(info, t);
+    const double speed = half_speed(info, t, true);
     const bool moving = !info.tags.stand && speed >= 0.25;
     ClipScore score;
     score.action = a;
@@ -59,6 +63,10 @@ std::vector<ClipScore> score_clips(const ScenarioMdp& mdp, StateId s, const Stee
       score.heading = p.still_turn_weight * std::abs(wrap_angle(t.dtheta)) * kDegrees;
     }
     score.speed = p.speed_weight * std::abs(speed - desired_mps);
+    if (steering && !in.run) {  // slowing below the walking speed asked for
+      const double entry = half_speed(info, t, false);
+      score.speed += p.slow_weight * std::max(0.0, std::min(entry, desired_mps) - speed);
+    }
     score.tags = tag_cost(info.tags, in, p);
     out.push_back(score);
   }

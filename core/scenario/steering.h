@@ -11,7 +11,10 @@
 //              still_turn_weight * |turn|                                       when not;
 //   speed    = speed_weight * |exit speed - desired speed|, the exit speed the clip's ground
 //              speed over its second half (so a start, which ends fast, leads to walking and
-//              a stop, which ends still, to standing);
+//              a stop, which ends still, to standing), plus, while steering without run,
+//              slow_weight * max(0, min(entry speed, desired speed) - exit speed) (slowing
+//              below the speed asked for: no stopping while the stick is held; with run held
+//              a stop may be the way into a run);
 //   tags     = -jump_bonus for a jump clip with jump held, +jump_bonus without (a jump is
 //              only taken when asked); the same with run_bonus for a run clip and run;
 //              -stop_bonus for a stand clip with stop held;
@@ -48,6 +51,7 @@ struct SteeringParams {
   double travel_weight = 0.5;      // of the travel direction's error, against the turn's
   double still_turn_weight = 0.5;  // turning while not steering
   double speed_weight = 40;        // degrees per m/s of speed error
+  double slow_weight = 40;         // degrees per m/s of slowing below the desired speed
   double jump_bonus = 180;
   double run_bonus = 30;
   double stop_bonus = 30;
