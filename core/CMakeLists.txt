@@ -87,6 +87,8 @@ styleirl_core_module(styleirl_scenario
           scenario/scenario_mdp.cpp scenario/build_scenario.cpp scenario/explore.cpp
           scenario/map_space.cpp scenario/navigation_space.cpp scenario/examples.cpp
           scenario/controllers.cpp scenario/text_file.cpp
+          scenario/grid_moves.cpp scenario/bombardment_space.cpp scenario/floor_space.cpp
+          scenario/statistics.cpp
   DEPS styleirl_solve styleirl_motion_graph styleirl_motion_playback
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 

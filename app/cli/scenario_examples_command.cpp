@@ -1,10 +1,11 @@
-// `styleirl scenario examples [--out DIR] [--scenario navigation|map] [--max-iter N]
+// `styleirl scenario examples [--out DIR] [--scenario navigation|map|bombardment] [--max-iter N]
 // [--patience N] [--no-learn] [--motions DIR...]`: remakes the bundled styles' examples by
 // running their scripted controllers (core/scenario/controllers.h) from every start of the
 // training environments, and learns each style's weights from them with Convex AL. Writes
 // DIR/SCENARIO_STYLE.examples.json and DIR/SCENARIO_STYLE.style.json (default DIR:
 // assets/styles/) and prints one JSON line per style.
 
+#include <algorithm>
 #include <fstream>
 
 #include "app/cli/cli.h"
@@ -23,12 +24,14 @@ struct Training {
   ScenarioKind kind;
   std::vector<std::string> environments;  // file stems in assets/environments
   int steps;
+  int slice = 0;  // > 0: each run cut into pieces of this many steps (Section 5.3)
 };
 
 const std::vector<Training>& trainings() {
   static const std::vector<Training> list = {
       {ScenarioKind::kNavigation, {"navigation"}, 30},
       {ScenarioKind::kMap, {"map_crates", "map_pillars_8m", "map_hurdles_10m"}, 90},
+      {ScenarioKind::kBombardment, {"bombardment_corridor"}, 120, 30},
   };
   return list;
 }
@@ -47,6 +50,21 @@ Status write_style(const std::string& path, const std::string& scenario, const s
   f.close();
   if (!f) return Error{path + ": writing failed"};
   return {};
+}
+
+// The run whole (slice 0), or cut into pieces of slice steps, each named "NAME piece K".
+std::vector<std::pair<std::string, Trajectory>> pieces(const Trajectory& t, int slice,
+                                                       const std::string& name) {
+  if (slice <= 0) return {{name, t}};
+  std::vector<std::pair<std::string, Trajectory>> out;
+  for (size_t k = 0; k * slice < t.steps.size(); ++k) {
+    Trajectory p;
+    const size_t end = std::min(t.steps.size(), (k + 1) * slice);
+    p.steps.assign(t.steps.begin() + static_cast<std::ptrdiff_t>(k * slice),
+                   t.steps.begin() + static_cast<std::ptrdiff_t>(end));
+    out.push_back({name + " piece " + std::to_string(k), std::move(p)});
+  }
+  return out;
 }
 
 }  // namespace
@@ -89,11 +107,13 @@ Status run_scenario_examples(const std::vector<std::string>& args, std::ostream&
           Result<Trajectory> t = run_scripted(*m, style, m->mdp().start_states()[i], tr.steps);
           if (!t) return Error{t.error()};
           const std::string name = m->environment().name + " start " + std::to_string(i);
-          set.examples.push_back(decode_trajectory(*m, *t, name));
-          // Learn from what the stored example encodes to (with the goal's stay steps).
-          Result<Trajectory> stored = encode_example(*m, set.examples.back());
-          if (!stored) return Error{stored.error()};
-          learning.push_back({&m->mdp(), std::move(*stored), name});
+          for (const auto& [piece, steps] : pieces(*t, tr.slice, name)) {
+            set.examples.push_back(decode_trajectory(*m, steps, piece));
+            // Learn from what the stored example encodes to (with the goal's stay steps).
+            Result<Trajectory> stored = encode_example(*m, set.examples.back());
+            if (!stored) return Error{stored.error()};
+            learning.push_back({&m->mdp(), std::move(*stored), piece});
+          }
         }
       }
       const std::string stem = out_dir + "/" + scenario + "_" + style;
@@ -126,7 +146,9 @@ Status run_scenario_examples(const std::vector<std::string>& args, std::ostream&
       out << "}\n";
     }
   }
-  if (!matched) return Error{"--scenario must be navigation or map, got '" + **only + "'"};
+  if (!matched) {
+    return Error{"--scenario must be navigation, map or bombardment, got '" + **only + "'"};
+  }
   return {};
 }
 

@@ -25,6 +25,8 @@ struct ScenarioMdpAccess {
     m.nx_ = setup.nx;
     m.nz_ = setup.nz;
     m.slots_ = setup.slots;
+    m.phases_ = setup.phases;
+    m.bomb_base_ = setup.bomb_base;
     m.keys_ = std::move(explored.keys);
     m.landing_ = std::move(explored.edge_landing);
   }
@@ -149,6 +151,22 @@ Result<std::vector<int>> start_clips(const Environment& env, const ClipLibrary& 
   return out;
 }
 
+Result<SpaceSetup> make_space(const Environment& env, const ClipLibrary& library,
+                              const std::vector<int>& clips, const std::vector<int>& starts,
+                              const WarpBounds& bounds) {
+  switch (env.kind) {
+    case ScenarioKind::kNavigation:
+      return make_navigation_space(env, library, clips, starts, bounds);
+    case ScenarioKind::kMap:
+      return make_map_space(env, library, clips, starts, bounds);
+    case ScenarioKind::kBombardment:
+      return make_bombardment_space(env, library, clips, starts, bounds);
+    case ScenarioKind::kFloor:
+      return make_floor_space(env, library, clips, starts, bounds);
+  }
+  return Error{"unknown scenario kind"};
+}
+
 }  // namespace
 
 Result<std::shared_ptr<const ScenarioMdp>> build_scenario(
@@ -164,16 +182,14 @@ Result<std::shared_ptr<const ScenarioMdp>> build_scenario(
   if (!starts) return Error{env.name + ": " + starts.error()};
   WarpBounds bounds = options.warp;
   if (options.widen_to_grid) {
-    const int slots =
-        env.kind == ScenarioKind::kMap ? env.grid.heading_slots : env.grid.direction_slots;
+    const bool grid = env.kind != ScenarioKind::kNavigation;
+    const int slots = grid ? env.grid.heading_slots : env.grid.direction_slots;
     bounds.rotation_rad = std::max(bounds.rotation_rad, M_PI / slots + 1e-9);
-    if (env.kind == ScenarioKind::kMap) {
+    if (grid) {
       bounds.translation_m = std::max(bounds.translation_m, env.grid.cell_m * M_SQRT1_2 + 1e-9);
     }
   }
-  Result<SpaceSetup> setup = env.kind == ScenarioKind::kMap
-                                 ? make_map_space(env, *library, *clips, *starts, bounds)
-                                 : make_navigation_space(env, *library, *clips, *starts, bounds);
+  Result<SpaceSetup> setup = make_space(env, *library, *clips, *starts, bounds);
   if (!setup) return Error{env.name + ": " + setup.error()};
   report.landings_dropped = setup->landings_dropped;
   report.states_bound = static_cast<int64_t>(setup->space->bound());

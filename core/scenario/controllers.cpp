@@ -58,7 +58,7 @@ using Score = std::function<double(StateId, int)>;
 
 // Actions searched ahead: enough for a turn in place and a start (navigation), or a turn
 // before an obstacle (maps, whose score already holds the path length to the goal).
-constexpr int kNavigationLookAhead = 4, kMapLookAhead = 3;
+constexpr int kNavigationLookAhead = 4, kMapLookAhead = 3, kHazardLookAhead = 5;
 
 Score map_score(const ScenarioMdp& m, const std::string& style) {
   auto dist = std::make_shared<std::vector<int32_t>>(cost_to_goal(m, style == "playful"));
@@ -88,6 +88,23 @@ Score navigation_score(const ScenarioMdp& m, const std::string& style) {
   };
 }
 
+// Bombardment and floor (features of hazard_features.h: damaged, standing, walking, jumping,
+// hazard_0, hazard_1, turn). Relaxed walks on and avoids only damage and the closest bomb;
+// scared keeps as far from every bomb as it can; procrastinating stands still until a bomb
+// would catch it.
+Score hazard_score(const ScenarioMdp& m, const std::string& style) {
+  return [&m, style](StateId s, int a) {
+    const std::span<const float> phi = m.mdp().phi(m.mdp().first_edge(s) + a);
+    const double damaged = phi[0], standing = phi[1], walking = phi[2], jumping = phi[3];
+    const double near = phi[4] + phi[5], turn = phi[6];
+    if (style == "relaxed") {
+      return -30 * damaged + 0.6 * walking - 0.8 * phi[4] - 0.8 * jumping + 0.3 * turn;
+    }
+    if (style == "scared") return -30 * damaged - 12 * near + 0.3 * jumping - 0.2 * standing;
+    return -30 * damaged + 2 * standing - 0.3 * near - 0.5 * jumping;  // procrastinating
+  };
+}
+
 // The best sum of scores over the next depth actions (discounted by 0.9 a step), and the
 // first action of that sequence.
 std::pair<double, int> look_ahead(const ScenarioMdp& m, const Score& score, StateId s, int depth) {
@@ -109,6 +126,9 @@ std::pair<double, int> look_ahead(const ScenarioMdp& m, const Score& score, Stat
 
 std::vector<std::string> scripted_styles(ScenarioKind kind) {
   if (kind == ScenarioKind::kMap) return {"normal", "playful", "watchful"};
+  if (kind == ScenarioKind::kBombardment || kind == ScenarioKind::kFloor) {
+    return {"relaxed", "scared", "procrastinating"};
+  }
   return {"walk", "backward", "run"};
 }
 
@@ -119,15 +139,17 @@ Result<Trajectory> run_scripted(const ScenarioMdp& m, const std::string& style, 
     return Error{"no scripted controller \"" + style + "\" for the " +
                  scenario_kind_name(m.kind()) + " scenario"};
   }
-  const Score score =
-      m.kind() == ScenarioKind::kMap ? map_score(m, style) : navigation_score(m, style);
+  const bool hazard = m.kind() == ScenarioKind::kBombardment || m.kind() == ScenarioKind::kFloor;
+  const Score score = hazard                           ? hazard_score(m, style)
+                      : m.kind() == ScenarioKind::kMap ? map_score(m, style)
+                                                       : navigation_score(m, style);
+  const int depth = hazard                           ? kHazardLookAhead
+                    : m.kind() == ScenarioKind::kMap ? kMapLookAhead
+                                                     : kNavigationLookAhead;
   Trajectory t;
   StateId s = start;
   for (int k = 0; k < steps && !m.is_goal(s); ++k) {
-    const int best =
-        look_ahead(m, score, s,
-                   m.kind() == ScenarioKind::kMap ? kMapLookAhead : kNavigationLookAhead)
-            .second;
+    const int best = look_ahead(m, score, s, depth).second;
     t.steps.push_back({s, best});
     s = m.mdp().next(m.mdp().first_edge(s) + best);
   }

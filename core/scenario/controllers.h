@@ -10,7 +10,9 @@
 // of scores, so they can turn before they walk. Styles: navigation "walk" (walk toward the desired
 // direction at about 1.2 m/s), "backward" (walk there backwards), "run" (as fast as possible); map
 // "normal" (around obstacles, keeping its distance), "playful" (jumps over low obstacles on its
-// way), "watchful" (turns its head to the closest obstacle).
+// way), "watchful" (turns its head to the closest obstacle); bombardment and floor "relaxed"
+// (walks on, avoids damage), "scared" (keeps as far from the bombs as it can),
+// "procrastinating" (stands still until a bomb would catch it), searching four actions ahead.
 
 #include <string>
 #include <vector>

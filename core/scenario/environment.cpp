@@ -12,6 +12,10 @@ const char* scenario_kind_name(ScenarioKind kind) {
       return "navigation";
     case ScenarioKind::kMap:
       return "map";
+    case ScenarioKind::kBombardment:
+      return "bombardment";
+    case ScenarioKind::kFloor:
+      return "floor";
   }
   return "?";
 }
@@ -19,6 +23,8 @@ const char* scenario_kind_name(ScenarioKind kind) {
 std::optional<ScenarioKind> parse_scenario_kind(const std::string& name) {
   if (name == "navigation") return ScenarioKind::kNavigation;
   if (name == "map") return ScenarioKind::kMap;
+  if (name == "bombardment") return ScenarioKind::kBombardment;
+  if (name == "floor") return ScenarioKind::kFloor;
   return std::nullopt;
 }
 
@@ -86,7 +92,8 @@ Status check_grid(const Environment& env) {
   return {};
 }
 
-Status check_map(const Environment& env) {
+// Size, obstacles and starts: what every scenario with a grid pose needs.
+Status check_ground(const Environment& env) {
   if (!finite({env.size_x, env.size_z}) || env.size_x <= 0 || env.size_z <= 0) {
     return Error{"\"size_m\" must be two positive numbers"};
   }
@@ -110,14 +117,6 @@ Status check_map(const Environment& env) {
       }
     }
   }
-  if (!env.goal) return Error{"a map needs a \"goal\" region"};
-  const Region& g = *env.goal;
-  if (Status s = check_box("the goal", g.min_x, g.min_z, g.max_x, g.max_z, env); !s) return s;
-  for (const Obstacle& o : env.obstacles) {
-    if (g.min_x < o.max_x && o.min_x < g.max_x && g.min_z < o.max_z && o.min_z < g.max_z) {
-      return Error{"the goal overlaps " + obstacle_label(o)};
-    }
-  }
   for (size_t i = 0; i < env.starts.size(); ++i) {
     const StartPose& s = env.starts[i];
     const std::string what = "start " + std::to_string(i);
@@ -131,7 +130,81 @@ Status check_map(const Environment& env) {
                      obstacle_label(o) + " (closer than the character's radius)"};
       }
     }
-    if (g.contains(s.x, s.z)) return Error{what + ": it is already in the goal"};
+  }
+  return {};
+}
+
+Status check_map(const Environment& env) {
+  if (Status s = check_ground(env); !s) return s;
+  if (!env.goal) return Error{"a map needs a \"goal\" region"};
+  const Region& g = *env.goal;
+  if (Status s = check_box("the goal", g.min_x, g.min_z, g.max_x, g.max_z, env); !s) return s;
+  for (const Obstacle& o : env.obstacles) {
+    if (g.min_x < o.max_x && o.min_x < g.max_x && g.min_z < o.max_z && o.min_z < g.max_z) {
+      return Error{"the goal overlaps " + obstacle_label(o)};
+    }
+  }
+  for (size_t i = 0; i < env.starts.size(); ++i) {
+    if (g.contains(env.starts[i].x, env.starts[i].z)) {
+      return Error{"start " + std::to_string(i) + ": it is already in the goal"};
+    }
+  }
+  return {};
+}
+
+Status check_bombardment(const Environment& env) {
+  if (Status s = check_ground(env); !s) return s;
+  const BombSchedule& b = env.bombs;
+  if (b.period_steps < 1 || b.period_steps > 20) {
+    return Error{"bombs: \"period_steps\" is " + std::to_string(b.period_steps) +
+                 ", expected 1 to 20"};
+  }
+  if (b.fuse_steps <= b.period_steps || b.fuse_steps > 2 * b.period_steps) {
+    return Error{"bombs: \"fuse_steps\" is " + std::to_string(b.fuse_steps) +
+                 ", expected more than \"period_steps\" and at most twice it (at most two "
+                 "bombs live)"};
+  }
+  if (!(b.blast_radius_m > 0 && b.blast_radius_m <= 10)) {
+    return Error{"bombs: \"blast_radius_m\" is " + num(b.blast_radius_m) +
+                 ", expected more than 0 and at most 10 metres"};
+  }
+  if (!(b.cell_m >= env.grid.cell_m && b.cell_m <= 5)) {
+    return Error{"bombs: \"cell_m\" is " + num(b.cell_m) + ", expected the grid's cell (" +
+                 num(env.grid.cell_m) + " m) to 5 metres"};
+  }
+  if (env.size_z / b.cell_m > kMaxBombCells) {
+    return Error{"bombs: the corridor is " + num(env.size_z / b.cell_m) +
+                 " bomb cells long, more than the " + std::to_string(kMaxBombCells) +
+                 " the builder accepts"};
+  }
+  if (!(b.ahead_m >= 0 && b.ahead_m <= 10)) {
+    return Error{"bombs: \"ahead_m\" is " + num(b.ahead_m) + ", expected 0 to 10 metres"};
+  }
+  return {};
+}
+
+Status check_floor(const Environment& env) {
+  if (Status s = check_ground(env); !s) return s;
+  const FloorSchedule& f = env.floor;
+  if (f.tiles.empty()) return Error{"floor: no \"tiles\": at least one falling tile is needed"};
+  if (f.warning_steps < 1 || f.warning_steps > 50) {
+    return Error{"floor: \"warning_steps\" is " + std::to_string(f.warning_steps) +
+                 ", expected 1 to 50"};
+  }
+  for (size_t i = 0; i < f.tiles.size(); ++i) {
+    const FallingTile& t = f.tiles[i];
+    const std::string what = "tile '" + t.name + "'";
+    if (Status s = check_box(what, t.min_x, t.min_z, t.max_x, t.max_z, env); !s) return s;
+    if (t.fall_step < 1 || t.fall_step > kMaxFallStep) {
+      return Error{what + ": \"fall_step\" is " + std::to_string(t.fall_step) + ", expected 1 to " +
+                   std::to_string(kMaxFallStep)};
+    }
+    for (size_t j = 0; j < i; ++j) {
+      const FallingTile& p = f.tiles[j];
+      if (t.min_x < p.max_x && p.min_x < t.max_x && t.min_z < p.max_z && p.min_z < t.max_z) {
+        return Error{what + " overlaps tile '" + p.name + "'"};
+      }
+    }
   }
   return {};
 }
@@ -142,6 +215,8 @@ Status Environment::validate() const {
   if (Status s = check_grid(*this); !s) return s;
   if (starts.empty()) return Error{"no \"starts\": at least one start pose is needed"};
   if (kind == ScenarioKind::kMap) return check_map(*this);
+  if (kind == ScenarioKind::kBombardment) return check_bombardment(*this);
+  if (kind == ScenarioKind::kFloor) return check_floor(*this);
   for (size_t i = 0; i < starts.size(); ++i) {
     if (!std::isfinite(starts[i].direction_deg)) {
       return Error{"start " + std::to_string(i) + ": \"direction_deg\" is not a finite number"};

@@ -8,6 +8,7 @@
 // [0, size_x] x [0, size_z]. Headings follow root_motion.h: 0 faces +Z, positive turns toward
 // +X. validate() checks everything the builder relies on and names the item at fault.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,10 +18,13 @@
 namespace styleirl {
 
 enum class ScenarioKind {
-  kNavigation,  // 5.1: follow a desired direction; no position in the state
-  kMap,         // 5.2: reach a goal (absorbing) around or over obstacles
+  kNavigation,   // 5.1: follow a desired direction; no position in the state
+  kMap,          // 5.2: reach a goal (absorbing) around or over obstacles
+  kBombardment,  // 5.3: a corridor (along z) where bombs fall and explode
+  kFloor,        // transfer target: a floor whose tiles fall away on a schedule
 };
-const char* scenario_kind_name(ScenarioKind kind);  // "navigation", "map"
+// "navigation", "map", "bombardment", "floor"
+const char* scenario_kind_name(ScenarioKind kind);
 std::optional<ScenarioKind> parse_scenario_kind(const std::string& name);
 
 // An axis-aligned box on the ground. Obstacles no higher than Environment::jump_clearance_m
@@ -49,6 +53,17 @@ struct StartPose {
   friend bool operator==(const StartPose&, const StartPose&) = default;
 };
 
+// Bombardment and floor: the scenario's own state where an example starts (examples cut from a
+// long run start mid-way). phase: bombardment the steps since the last drop, floor the time
+// step; bombs_z: the live bombs' positions along the corridor (metres), [0] the older, [1] the
+// newer, nullopt for an empty slot. Without a phase (every environment start) an episode starts
+// at phase 0 with one bomb just dropped (bombardment) or at time step 0 (floor).
+struct HazardStart {
+  std::optional<int> phase;
+  std::array<std::optional<double>, 2> bombs_z{};
+  friend bool operator==(const HazardStart&, const HazardStart&) = default;
+};
+
 // Which clips of the motion library the MDP uses: a clip is in when its take (file stem) is
 // listed in takes, or it carries one of tags (clip_tags.h: stand, walk, run, jump, sidestep,
 // backward, turn), and it carries none of exclude_tags. Empty takes and tags select every clip.
@@ -57,6 +72,35 @@ struct ClipSelection {
   std::vector<std::string> takes;
   std::vector<std::string> tags;
   std::vector<std::string> exclude_tags;
+};
+
+// Bombardment (Section 5.3): every period_steps steps a bomb is dropped, and it explodes
+// fuse_steps steps later (period < fuse <= 2 period, so at most two are live); a step is one
+// clip, so bomb timing follows clip length. A bomb lies on the corridor's centre line at a
+// position quantized to cell_m along it, dropped above the character (kAbove) or ahead_m ahead
+// of it in the direction it faces along the corridor (kAhead). Landing within blast_radius_m
+// of a bomb as it explodes is damage.
+struct BombSchedule {
+  enum class Drop { kAbove, kAhead };
+  int period_steps = 3;
+  int fuse_steps = 6;
+  double blast_radius_m = 1.0;
+  double cell_m = 0.6;
+  Drop drop = Drop::kAbove;
+  double ahead_m = 1.2;
+};
+
+// Falling floor: each tile (an axis-aligned box of the floor) falls at step fall_step (counted
+// from the episode's start) and stays fallen. A tile falling within warning_steps plays a
+// bomb's part in the features; standing on a tile at or after its fall step is damage.
+struct FallingTile {
+  std::string name;  // for messages; defaults to "tile N"
+  double min_x = 0, min_z = 0, max_x = 0, max_z = 0;
+  int fall_step = 1;
+};
+struct FloorSchedule {
+  std::vector<FallingTile> tiles;
+  int warning_steps = 6;
 };
 
 struct Discretization {
@@ -77,15 +121,23 @@ struct Environment {
   ClipSelection clips;
   double character_radius_m = 0.25;  // clearance the root path keeps from obstacles
   double jump_clearance_m = 0.5;     // obstacles this low can be jumped over
+  BombSchedule bombs;                // bombardment
+  FloorSchedule floor;               // floor
 
   // Checks ranges and geometry: sizes and slots in range, obstacles inside the map, not
   // overlapping and not degenerate, the goal inside the map and clear of obstacles, every
   // start inside the map and clear of obstacles by the character's radius, at least one
-  // start. The message names the item ("obstacle 'crate'", "start 2") and the problem.
+  // start. Bombardment: the schedule's numbers in range; floor: tiles inside the floor, not
+  // overlapping, fall steps 1 to kMaxFallStep. The message names the item ("obstacle 'crate'",
+  // "start 2", "tile 'east'") and the problem.
   Status validate() const;
 };
 
 // The largest map grid the builder accepts, in cells per side.
 inline constexpr int kMaxCellsPerSide = 1000;
+// The latest fall step a floor tile may have (the floor's state holds the time step).
+inline constexpr int kMaxFallStep = 200;
+// The most bomb positions along a corridor (bombs.cell_m cells).
+inline constexpr int kMaxBombCells = 250;
 
 }  // namespace styleirl

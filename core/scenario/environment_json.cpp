@@ -113,6 +113,50 @@ Status read_obstacles(const Json& list, std::vector<std::string>* w, Environment
   return {};
 }
 
+Status read_bombs(const Json& j, std::vector<std::string>* w, BombSchedule& b) {
+  if (!j.is_object()) return Error{"\"bombs\" must be an object"};
+  ObjectReader r(j, "bombs: ", w);
+  std::string drop;
+  for (Status s : {r.integer("period_steps", b.period_steps), r.integer("fuse_steps", b.fuse_steps),
+                   r.number("blast_radius_m", b.blast_radius_m), r.number("cell_m", b.cell_m),
+                   r.number("ahead_m", b.ahead_m), r.string("drop", drop)}) {
+    if (!s) return s;
+  }
+  if (drop == "above" || drop.empty()) {
+    b.drop = BombSchedule::Drop::kAbove;
+  } else if (drop == "ahead") {
+    b.drop = BombSchedule::Drop::kAhead;
+  } else {
+    return Error{"bombs: \"drop\" is \"" + drop + "\", expected \"above\" or \"ahead\""};
+  }
+  return {};
+}
+
+Status read_floor(const Json& j, std::vector<std::string>* w, FloorSchedule& f) {
+  if (!j.is_object()) return Error{"\"floor\" must be an object"};
+  ObjectReader r(j, "floor: ", w);
+  if (Status s = r.integer("warning_steps", f.warning_steps); !s) return s;
+  const Json* tiles = r.find("tiles");
+  if (!tiles) return {};
+  if (!tiles->is_array()) return Error{"floor: \"tiles\" must be an array"};
+  for (size_t i = 0; i < tiles->size(); ++i) {
+    const std::string where = "floor: tiles[" + std::to_string(i) + "]: ";
+    const Json& t = (*tiles)[i];
+    if (!t.is_object()) return Error{where + "must be an object"};
+    ObjectReader tr(t, where, w);
+    FallingTile tile;
+    tile.name = "tile " + std::to_string(i);
+    for (Status s : {tr.pair("min", tile.min_x, tile.min_z, true),
+                     tr.pair("max", tile.max_x, tile.max_z, true), tr.string("name", tile.name)}) {
+      if (!s) return s;
+    }
+    if (!tr.find("fall_step")) return Error{where + "missing \"fall_step\""};
+    if (Status s = tr.integer("fall_step", tile.fall_step); !s) return s;
+    f.tiles.push_back(tile);
+  }
+  return {};
+}
+
 Status read_starts(const Json& list, std::vector<std::string>* w, Environment& env) {
   if (!list.is_array()) return Error{"\"starts\" must be an array"};
   for (size_t i = 0; i < list.size(); ++i) {
@@ -160,6 +204,12 @@ Status read_nested(ObjectReader& top, std::vector<std::string>* w, Environment& 
     }
     env.goal = goal;
   }
+  if (const Json* b = top.find("bombs")) {
+    if (Status s = read_bombs(*b, w, env.bombs); !s) return s;
+  }
+  if (const Json* f = top.find("floor")) {
+    if (Status s = read_floor(*f, w, env.floor); !s) return s;
+  }
   if (const Json* s = top.find("starts")) return read_starts(*s, w, env);
   return {};
 }
@@ -178,7 +228,10 @@ Status read_environment(const Json& j, std::vector<std::string>* w, Environment&
   }
   if (Status s = top.string("scenario", kind); !s) return s;
   const std::optional<ScenarioKind> k = parse_scenario_kind(kind);
-  if (!k) return Error{"\"scenario\" is \"" + kind + "\", expected \"navigation\" or \"map\""};
+  if (!k) {
+    return Error{"\"scenario\" is \"" + kind +
+                 "\", expected \"navigation\", \"map\", \"bombardment\" or \"floor\""};
+  }
   env.kind = *k;
   for (Status s : {top.string("name", env.name), top.number("gamma", env.gamma),
                    top.number("character_radius_m", env.character_radius_m),
@@ -186,7 +239,8 @@ Status read_environment(const Json& j, std::vector<std::string>* w, Environment&
     if (!s) return s;
   }
   top.find("description");  // free text for people
-  if (Status s = top.pair("size_m", env.size_x, env.size_z, env.kind == ScenarioKind::kMap); !s) {
+  if (Status s = top.pair("size_m", env.size_x, env.size_z, env.kind != ScenarioKind::kNavigation);
+      !s) {
     return s;
   }
   return read_nested(top, w, env);
@@ -233,7 +287,26 @@ std::string environment_to_json(const Environment& env) {
   j["name"] = env.name;
   j["scenario"] = scenario_kind_name(env.kind);
   j["gamma"] = env.gamma;
-  if (env.kind == ScenarioKind::kMap) j["size_m"] = {env.size_x, env.size_z};
+  if (env.kind != ScenarioKind::kNavigation) j["size_m"] = {env.size_x, env.size_z};
+  if (env.kind == ScenarioKind::kBombardment) {
+    const BombSchedule& b = env.bombs;
+    j["bombs"] = {{"period_steps", b.period_steps},
+                  {"fuse_steps", b.fuse_steps},
+                  {"blast_radius_m", b.blast_radius_m},
+                  {"cell_m", b.cell_m},
+                  {"drop", b.drop == BombSchedule::Drop::kAhead ? "ahead" : "above"},
+                  {"ahead_m", b.ahead_m}};
+  }
+  if (env.kind == ScenarioKind::kFloor) {
+    Json tiles = Json::array();
+    for (const FallingTile& t : env.floor.tiles) {
+      Json b = box_json(t.min_x, t.min_z, t.max_x, t.max_z);
+      b["name"] = t.name;
+      b["fall_step"] = t.fall_step;
+      tiles.push_back(b);
+    }
+    j["floor"] = {{"warning_steps", env.floor.warning_steps}, {"tiles", tiles}};
+  }
   j["discretization"] = {{"cell_m", env.grid.cell_m},
                          {"heading_slots", env.grid.heading_slots},
                          {"direction_slots", env.grid.direction_slots}};
@@ -255,7 +328,7 @@ std::string environment_to_json(const Environment& env) {
   Json starts = Json::array();
   for (const StartPose& s : env.starts) {
     Json p{{"clip", s.clip}};
-    if (env.kind == ScenarioKind::kMap) {
+    if (env.kind != ScenarioKind::kNavigation) {
       p["x"] = s.x;
       p["z"] = s.z;
       p["heading_deg"] = s.heading_deg;

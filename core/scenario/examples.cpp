@@ -14,7 +14,7 @@ namespace styleirl {
 Result<Trajectory> encode_example(const ScenarioMdp& mdp, const ScenarioExample& ex) {
   const std::string who = "example '" + ex.name + "'";
   if (ex.clips.empty()) return Error{who + ": it plays no clip"};
-  Result<StateId> start = mdp.locate(ex.start);
+  Result<StateId> start = mdp.locate(ex.start, ex.start_state);
   if (!start) return Error{who + ", start: " + start.error()};
   Trajectory t;
   StateId s = *start;
@@ -65,6 +65,12 @@ ScenarioExample decode_trajectory(const ScenarioMdp& mdp, const Trajectory& t,
     ex.start.z = p.z;
     ex.start.heading_deg = st.heading * 360.0 / mdp.environment().grid.heading_slots;
   }
+  if (mdp.kind() == ScenarioKind::kBombardment || mdp.kind() == ScenarioKind::kFloor) {
+    ex.start_state.phase = st.phase;
+    for (size_t k = 0; k < 2; ++k) {
+      if (st.bombs[k] >= 0) ex.start_state.bombs_z[k] = mdp.bomb_position(st.bombs[k]).z;
+    }
+  }
   for (const Step& step : t.steps) {
     const int c = mdp.action_clip(step.state, step.action);
     if (c < 0) break;
@@ -99,10 +105,32 @@ void warn_unknown(const Json& j, const std::set<std::string>& known, const std::
   }
 }
 
-Status read_start(const Json& j, const std::string& where, StartPose& p,
+// "phase" (a whole number) and "bombs_z" ([older, newer], each a number or null).
+Status read_start_state(const Json& j, const std::string& where, HazardStart& p) {
+  if (j.contains("phase")) {
+    if (!j["phase"].is_number_integer() || std::abs(j["phase"].get<int64_t>()) > (1 << 20)) {
+      return Error{where + "start: \"phase\" must be a whole number"};
+    }
+    p.phase = static_cast<int>(j["phase"].get<int64_t>());
+  }
+  if (!j.contains("bombs_z")) return {};
+  const Json& b = j["bombs_z"];
+  const std::string bad =
+      where + "start: \"bombs_z\" must be [older, newer], each a number or null";
+  if (!b.is_array() || b.size() != 2) return Error{bad};
+  for (size_t k = 0; k < 2; ++k) {
+    if (b[k].is_null()) continue;
+    if (!b[k].is_number() || !std::isfinite(b[k].get<double>())) return Error{bad};
+    p.bombs_z[k] = b[k].get<double>();
+  }
+  return {};
+}
+
+Status read_start(const Json& j, const std::string& where, StartPose& p, HazardStart& h,
                   std::vector<std::string>& w) {
   if (!j.is_object()) return Error{where + "\"start\" must be an object"};
-  warn_unknown(j, {"clip", "x", "z", "heading_deg", "direction_deg"}, where + "start: ", w);
+  warn_unknown(j, {"clip", "x", "z", "heading_deg", "direction_deg", "phase", "bombs_z"},
+               where + "start: ", w);
   if (j.contains("clip")) {
     if (!j["clip"].is_string()) return Error{where + "start: \"clip\" must be a string"};
     p.clip = j["clip"].get<std::string>();
@@ -116,7 +144,7 @@ Status read_start(const Json& j, const std::string& where, StartPose& p,
     }
     *out = j[key].get<double>();
   }
-  return {};
+  return read_start_state(j, where, h);
 }
 
 Status read_example(const Json& j, const std::string& where, ScenarioExample& ex,
@@ -129,7 +157,7 @@ Status read_example(const Json& j, const std::string& where, ScenarioExample& ex
     *out = j[key].get<std::string>();
   }
   if (!j.contains("start")) return Error{where + "missing \"start\""};
-  if (Status s = read_start(j["start"], where, ex.start, w); !s) return s;
+  if (Status s = read_start(j["start"], where, ex.start, ex.start_state, w); !s) return s;
   if (!j.contains("clips") || !j["clips"].is_array()) {
     return Error{where + "\"clips\" must be an array of clip names"};
   }
@@ -192,6 +220,14 @@ std::string examples_to_json(const ExampleSet& set) {
                {"z", ex.start.z},
                {"heading_deg", ex.start.heading_deg},
                {"direction_deg", ex.start.direction_deg}};
+    if (ex.start_state.phase) {
+      start["phase"] = *ex.start_state.phase;
+      Json bombs = Json::array();
+      for (const std::optional<double>& b : ex.start_state.bombs_z) {
+        bombs.push_back(b ? Json(*b) : Json(nullptr));
+      }
+      start["bombs_z"] = bombs;
+    }
     Json e{
         {"name", ex.name}, {"environment", ex.environment}, {"start", start}, {"clips", ex.clips}};
     out << (i ? ",\n  " : "\n  ") << e.dump();

@@ -30,6 +30,7 @@ struct ScenarioExample {
   std::string environment;  // the Environment::name it was recorded in
   StartPose start;          // start.clip is the clip just played when the example begins
   std::vector<std::string> clips;
+  HazardStart start_state;  // bombardment and floor: the scenario state at the start
   friend bool operator==(const ScenarioExample&, const ScenarioExample&) = default;
 };
 

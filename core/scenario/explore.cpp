@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <atomic>
 #include <deque>
+#include <unordered_map>
 
 #include "core/scenario/scenario_space.h"
 
@@ -9,6 +10,7 @@ namespace styleirl {
 namespace {
 
 constexpr int32_t kUnseen = -1;
+constexpr uint64_t kDenseVisitBound = uint64_t{1} << 25;
 
 bool cancelled(const std::atomic<bool>* cancel) {
   return cancel && cancel->load(std::memory_order_relaxed);
@@ -26,13 +28,17 @@ struct Reached {
 Result<Reached> reach(const ScenarioSpace& space, std::span<const uint64_t> starts,
                       BuildReport& report, const std::atomic<bool>* cancel) {
   Reached r;
-  std::vector<int32_t> visit(space.bound(), kUnseen);
+  // A dense table of visit indices while it stays small (4 bytes a key), else a hash map.
+  const bool dense = space.bound() <= kDenseVisitBound;
+  std::vector<int32_t> visit(dense ? space.bound() : 0, kUnseen);
+  std::unordered_map<uint64_t, int32_t> sparse;
   auto see = [&](uint64_t key) {
-    if (visit[key] == kUnseen) {
-      visit[key] = static_cast<int32_t>(r.keys.size());
+    int32_t& v = dense ? visit[key] : sparse.try_emplace(key, kUnseen).first->second;
+    if (v == kUnseen) {
+      v = static_cast<int32_t>(r.keys.size());
       r.keys.push_back(key);
     }
-    return static_cast<uint32_t>(visit[key]);
+    return static_cast<uint32_t>(v);
   };
   for (uint64_t s : starts) r.start_visits.push_back(see(s));
   DropCounts dropped;

@@ -21,7 +21,8 @@ uint64_t ScenarioMdp::key_of(const ScenarioState& s) const {
     return static_cast<uint64_t>(s.clip) * slots_ + static_cast<uint64_t>(s.scenario);
   }
   if (s.scenario == 1) return grid_key(num_clips(), 0, 0, 0, slots_, nz_, nx_);
-  return grid_key(s.clip, s.heading, s.cell_z, s.cell_x, slots_, nz_, nx_);
+  return hazard_key(grid_key(s.clip, s.heading, s.cell_z, s.cell_x, slots_, nz_, nx_), s.phase,
+                    s.bombs[0], s.bombs[1], phases_, bomb_base_);
 }
 
 ScenarioState ScenarioMdp::state_of_key(uint64_t key) const {
@@ -31,11 +32,16 @@ ScenarioState ScenarioMdp::state_of_key(uint64_t key) const {
     s.scenario = static_cast<int>(key % slots_);
     return s;
   }
-  if (key == grid_key(num_clips(), 0, 0, 0, slots_, nz_, nx_)) {
+  if (env_.kind == ScenarioKind::kMap && key == grid_key(num_clips(), 0, 0, 0, slots_, nz_, nx_)) {
     s.clip = -1;
     s.scenario = 1;
     return s;
   }
+  const uint64_t base = static_cast<uint64_t>(bomb_base_);
+  const uint64_t inner = key % (static_cast<uint64_t>(phases_) * base * base);
+  s.phase = static_cast<int>(inner / (base * base));
+  s.bombs = {static_cast<int>(inner / base % base) - 1, static_cast<int>(inner % base) - 1};
+  key /= static_cast<uint64_t>(phases_) * base * base;
   s.cell_x = static_cast<int>(key % nx_);
   s.cell_z = static_cast<int>(key / nx_ % nz_);
   s.heading = static_cast<int>(key / nx_ / nz_ % slots_);
@@ -54,7 +60,9 @@ std::optional<StateId> ScenarioMdp::encode(const ScenarioState& s) const {
         return std::nullopt;
       }
     } else if (s.scenario != 0 || s.cell_x < 0 || s.cell_x >= nx_ || s.cell_z < 0 ||
-               s.cell_z >= nz_ || s.heading < 0 || s.heading >= slots_) {
+               s.cell_z >= nz_ || s.heading < 0 || s.heading >= slots_ || s.phase < 0 ||
+               s.phase >= phases_ || s.bombs[0] < -1 || s.bombs[0] > bomb_base_ - 2 ||
+               s.bombs[1] < -1 || s.bombs[1] > bomb_base_ - 2) {
       return std::nullopt;
     }
   }
@@ -101,7 +109,7 @@ int ScenarioMdp::find_action(StateId s, int c) const {
   return -1;
 }
 
-Result<StateId> ScenarioMdp::locate(const StartPose& start) const {
+Result<StateId> ScenarioMdp::locate(const StartPose& start, const HazardStart& hazard) const {
   ScenarioState s;
   if (start.clip.empty()) {
     s.clip = decode(mdp_.start_states()[0]).clip;
@@ -114,6 +122,7 @@ Result<StateId> ScenarioMdp::locate(const StartPose& start) const {
     const long slot = std::lround(start.direction_deg / 360.0 * slots_);
     s.scenario = static_cast<int>(((slot % slots_) + slots_) % slots_);
   } else {
+    if (Status st = locate_hazards(start, hazard, s); !st) return Error{st.error()};
     const double cell = env_.grid.cell_m;
     if (!(start.x >= 0 && start.z >= 0 && start.x <= env_.size_x && start.z <= env_.size_z)) {
       return Error{"the start (" + std::to_string(start.x) + ", " + std::to_string(start.z) +
@@ -131,6 +140,59 @@ Result<StateId> ScenarioMdp::locate(const StartPose& start) const {
                  "or has no way on"};
   }
   return *id;
+}
+
+Status ScenarioMdp::locate_hazards(const StartPose& start, const HazardStart& h,
+                                   ScenarioState& s) const {
+  if (env_.kind != ScenarioKind::kBombardment && env_.kind != ScenarioKind::kFloor) return {};
+  if (h.phase) {
+    if (*h.phase < 0 || *h.phase >= phases_) {
+      return Error{"\"phase\" " + std::to_string(*h.phase) + " is outside 0 to " +
+                   std::to_string(phases_ - 1)};
+    }
+    s.phase = *h.phase;
+    for (size_t k = 0; k < 2; ++k) {
+      if (!h.bombs_z[k]) continue;
+      if (env_.kind != ScenarioKind::kBombardment) return Error{"a floor has no bombs"};
+      if (!(*h.bombs_z[k] >= 0 && *h.bombs_z[k] <= env_.size_z)) {
+        return Error{"a bomb at z = " + std::to_string(*h.bombs_z[k]) + " is outside the corridor"};
+      }
+      s.bombs[k] = bomb_cell_of(env_, *h.bombs_z[k]);
+    }
+    return {};
+  }
+  if (env_.kind == ScenarioKind::kBombardment) {
+    s.bombs[1] = bomb_drop_cell(env_, start.z, start.heading_deg * M_PI / 180);
+  }
+  return {};
+}
+
+std::vector<ScenarioMdp::Bomb> ScenarioMdp::bombs(StateId id) const {
+  std::vector<Bomb> out;
+  if (env_.kind != ScenarioKind::kBombardment) return out;
+  const ScenarioState s = decode(id);
+  const int countdown[2] = {env_.bombs.fuse_steps - env_.bombs.period_steps - s.phase,
+                            env_.bombs.fuse_steps - s.phase};
+  for (int k = 0; k < 2; ++k) {
+    if (s.bombs[k] < 0) continue;
+    const WorldPose p = bomb_position(s.bombs[k]);
+    out.push_back({p.x, p.z, countdown[k]});
+  }
+  return out;
+}
+
+WorldPose ScenarioMdp::bomb_position(int b) const {
+  return {env_.size_x / 2, (b + 0.5) * env_.bombs.cell_m, 0};
+}
+
+int ScenarioMdp::bomb_cell_at(double z) const { return bomb_cell_of(env_, z); }
+
+std::vector<int> ScenarioMdp::tile_countdowns(StateId id) const {
+  std::vector<int> out;
+  if (env_.kind != ScenarioKind::kFloor) return out;
+  const int t = decode(id).phase;
+  for (const FallingTile& tile : env_.floor.tiles) out.push_back(tile.fall_step - t);
+  return out;
 }
 
 std::vector<WorldPose> ScenarioMdp::poses(const Trajectory& t) const {

@@ -9,9 +9,12 @@
 //
 // State spaces (docs/scenarios.md has the sizes):
 //   navigation: clip x desired-direction slot (direction relative to the character's facing);
-//   map:        clip x heading slot x cell (z, x), plus one absorbing goal state.
+//   map:        clip x heading slot x cell (z, x), plus one absorbing goal state;
+//   bombardment: clip x heading slot x cell x phase x the two bomb slots' positions;
+//   floor:      clip x heading slot x cell x time step.
 // State ids are in increasing order of that key, so encode() is a binary search.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -35,9 +38,15 @@ inline constexpr uint32_t kNoLanding = 0xffffffffu;
 // scenario: map 0 on the way, 1 in the goal; navigation the desired-direction slot.
 struct ScenarioState {
   int clip = 0;
-  int cell_x = 0, cell_z = 0;  // map: cell indices; the centre is ((i + 0.5) * cell_m)
-  int heading = 0;             // map: heading slot (heading = slot * 2 pi / heading_slots)
+  int cell_x = 0, cell_z = 0;  // grid scenarios: cell indices; the centre is ((i + 0.5) * cell_m)
+  int heading = 0;             // grid scenarios: heading slot (slot * 2 pi / heading_slots)
   int scenario = 0;
+  // Bombardment: steps since the last drop (0 to period - 1); floor: the time step (0 to the
+  // last tile's fall step, where it stays).
+  int phase = 0;
+  // Bombardment: the live bombs' positions along the corridor in bomb cells (ScenarioMdp::
+  // bomb_position), [0] the older (exploding sooner), [1] the newer; -1 for an empty slot.
+  std::array<int, 2> bombs{-1, -1};
   friend bool operator==(const ScenarioState&, const ScenarioState&) = default;
 };
 
@@ -102,8 +111,24 @@ class ScenarioMdp {
   std::optional<ActionLanding> landing(EdgeId e) const;
   // The action of s that plays clip c, or -1 when s does not offer it.
   int find_action(StateId s, int c) const;
-  // The state a start pose lands on (the nearest cell and slot), or why there is none.
-  Result<StateId> locate(const StartPose& start) const;
+  // The state a start pose (and, bombardment and floor, the scenario state) lands on (the
+  // nearest cell and slot), or why there is none.
+  Result<StateId> locate(const StartPose& start, const HazardStart& hazard = {}) const;
+
+  // What a renderer draws of the scenario's own state (bombardment and floor).
+  struct Bomb {
+    double x = 0, z = 0;  // metres, on the corridor's centre line
+    int countdown = 0;    // steps until it explodes (1 = at the end of the next step)
+  };
+  // The live bombs of state s, soonest first; empty for other scenarios.
+  std::vector<Bomb> bombs(StateId s) const;
+  // The world position of bomb cell b (the corridor's centre line, the cell's middle), and the
+  // bomb cell holding position z along the corridor (clamped into it).
+  WorldPose bomb_position(int b) const;
+  int bomb_cell_at(double z) const;
+  // Floor: per environment tile, the steps until it falls at state s (<= 0: fallen); empty for
+  // other scenarios.
+  std::vector<int> tile_countdowns(StateId s) const;
 
   // The world pose before each step of a trajectory and after its last (steps + 1 poses);
   // stops early at the goal. The trajectory must be valid for mdp() (asserted).
@@ -123,6 +148,7 @@ class ScenarioMdp {
   friend struct ScenarioMdpAccess;
   explicit ScenarioMdp(Mdp mdp) : mdp_(std::move(mdp)) {}
   uint64_t key_of(const ScenarioState& s) const;
+  Status locate_hazards(const StartPose& start, const HazardStart& h, ScenarioState& s) const;
   ScenarioState state_of_key(uint64_t key) const;
 
   Mdp mdp_;
@@ -132,6 +158,7 @@ class ScenarioMdp {
   std::vector<FeatureInfo> features_;
   BuildReport report_;
   int nx_ = 1, nz_ = 1, slots_ = 1;  // cells per side; heading (map) or direction slots
+  int phases_ = 1, bomb_base_ = 1;   // key layout (scenario_space.h: hazard_key)
   LargeVector<uint64_t> keys_;       // per state, increasing
   LargeVector<uint32_t> landing_;    // per edge, into landings_; kNoLanding for the goal's stay
   std::vector<ActionLanding> landings_;

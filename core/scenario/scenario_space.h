@@ -26,6 +26,21 @@ inline uint64_t grid_key(int clip, int heading, int z, int x, int slots, int nz,
   return ((static_cast<uint64_t>(clip) * slots + heading) * nz + z) * nx + x;
 }
 
+// The bombardment's and floor's keys: a grid key times phases * base^2 plus (phase * base +
+// older + 1) * base + newer + 1, base the bomb cells plus one (1 for the floor: no bombs, and
+// its phase is the time step). With phases = base = 1 (map, navigation) the key is the grid key.
+inline uint64_t hazard_key(uint64_t grid, int phase, int older, int newer, int phases, int base) {
+  const uint64_t b = static_cast<uint64_t>(base);
+  return (grid * static_cast<uint64_t>(phases) + static_cast<uint64_t>(phase)) * b * b +
+         static_cast<uint64_t>(older + 1) * b + static_cast<uint64_t>(newer + 1);
+}
+
+// Bombardment: the bomb cell holding position z along the corridor, and where a bomb is
+// dropped for a character at (z, heading) under the environment's drop rule.
+int bomb_cell_of(const Environment& env, double z);
+int bomb_drop_cell(const Environment& env, double z, double heading);
+int bomb_cells(const Environment& env);
+
 // A world ground vector (x, z) turned by angle a about +Y (root_motion.h's heading sense); the
 // clip's start frame (left, forward) to world when a is the start heading.
 inline Eigen::Vector2d rotate_ground(const Eigen::Vector2d& v, double a) {
@@ -60,6 +75,7 @@ struct SpaceSetup {
   std::unique_ptr<ScenarioSpace> space;
   std::vector<uint64_t> starts;
   int nx = 1, nz = 1, slots = 1;
+  int phases = 1, bomb_base = 1;  // hazard_key's
   int64_t landings_dropped = 0;
 };
 
@@ -72,6 +88,13 @@ Result<SpaceSetup> make_navigation_space(const Environment& env, const ClipLibra
                                          const std::vector<int>& clips,
                                          const std::vector<int>& start_clips,
                                          const WarpBounds& bounds);
+Result<SpaceSetup> make_bombardment_space(const Environment& env, const ClipLibrary& library,
+                                          const std::vector<int>& clips,
+                                          const std::vector<int>& start_clips,
+                                          const WarpBounds& bounds);
+Result<SpaceSetup> make_floor_space(const Environment& env, const ClipLibrary& library,
+                                    const std::vector<int>& clips,
+                                    const std::vector<int>& start_clips, const WarpBounds& bounds);
 
 // Explores from the start keys, prunes, and builds the Mdp. keys gets the kept keys in
 // increasing order (state id = position), edge_landing one landing per edge. Fails when a start

@@ -34,7 +34,7 @@ TEST_CASE("scenario list: one line per shipped environment, each one loads", "[s
   REQUIRE(r.code == 0);
   const std::vector<json> envs = lines(r.out);
   REQUIRE(envs.size() >= 10);
-  int maps = 0, navigation = 0;
+  int maps = 0, navigation = 0, bombardment = 0, floor = 0;
   for (const json& e : envs) {
     const std::string file = e["file"];
     REQUIRE(std::filesystem::path(file).stem().string() == e["environment"].get<std::string>());
@@ -43,9 +43,13 @@ TEST_CASE("scenario list: one line per shipped environment, each one loads", "[s
     CHECK(warnings.empty());
     maps += e["scenario"] == "map";
     navigation += e["scenario"] == "navigation";
+    bombardment += e["scenario"] == "bombardment";
+    floor += e["scenario"] == "floor";
   }
   CHECK(maps == 9);
   CHECK(navigation == 1);
+  CHECK(bombardment == 2);  // the paper's sequence and one dropped ahead
+  CHECK(floor == 1);
 }
 
 TEST_CASE("scenario build: sizes, features and the MDP file", "[scenario]") {
@@ -258,7 +262,7 @@ TEST_CASE("scenario examples: remakes examples and weights that load and replay"
       run({"scenario", "examples", "--scenario", "floor", "--out", dir.path().string()});
   CHECK(bad.code == 1);
   CHECK(bad.err ==
-        "styleirl scenario examples: --scenario must be navigation or map, got 'floor'\n");
+        "styleirl scenario examples: --scenario must be navigation, map or bombardment, got 'floor'\n");
 }
 
 }  // namespace

@@ -112,7 +112,7 @@ void check_examples(const ScenarioMdp& m) {
       const StateId next = mdp.next(mdp.first_edge(t.steps[k].state) + t.steps[k].action);
       if (m.is_goal(next)) continue;
       const WorldPose want = m.world_pose(next);
-      if (m.kind() == ScenarioKind::kMap) {
+      if (m.kind() != ScenarioKind::kNavigation) {
         CHECK(std::abs(poses[k + 1].x - want.x) < 1e-6);
         CHECK(std::abs(poses[k + 1].z - want.z) < 1e-6);
       }
@@ -139,6 +139,18 @@ TEST_CASE("conformance: simple navigation", "[scenario]") {
 }
 
 TEST_CASE("conformance: map navigation", "[scenario]") { conformance(testing::small_map()); }
+
+TEST_CASE("conformance: bombardment", "[scenario]") { conformance(testing::small_corridor()); }
+
+TEST_CASE("conformance: bombardment with bombs dropped ahead, 4 steps apart", "[scenario]") {
+  Environment env = testing::small_corridor();
+  env.bombs.drop = BombSchedule::Drop::kAhead;
+  env.bombs.period_steps = 4;
+  env.bombs.fuse_steps = 7;  // one bomb live for a step of each period
+  conformance(env);
+}
+
+TEST_CASE("conformance: falling floor", "[scenario]") { conformance(testing::small_floor()); }
 
 TEST_CASE("conformance: map navigation with 8 heading slots and 0.3 m cells", "[scenario]") {
   Environment env = testing::small_map();

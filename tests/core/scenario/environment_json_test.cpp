@@ -86,7 +86,8 @@ TEST_CASE("environment: each bad input gives one message naming the problem", "[
   CHECK(error_of(edited("environment/1", "environment/9")) ==
         "env.json: \"format\" is \"styleirl-environment/9\", expected \"styleirl-environment/1\"");
   CHECK(error_of(edited("\"map\"", "\"maze\"")) ==
-        "env.json: \"scenario\" is \"maze\", expected \"navigation\" or \"map\"");
+        "env.json: \"scenario\" is \"maze\", expected \"navigation\", \"map\", \"bombardment\" or "
+        "\"floor\"");
   CHECK(error_of(edited("[4, 3]", "[4]")) == "env.json: \"size_m\" must be two numbers [x, z]");
   CHECK(error_of(edited("\"gamma\": 0.9", "\"gamma\": 1")) ==
         "env.json: \"gamma\" is 1, expected a number in (0, 1)");

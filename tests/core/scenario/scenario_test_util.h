@@ -54,4 +54,45 @@ inline Environment small_navigation() {
   return env;
 }
 
+inline ClipSelection corridor_clips() {
+  return {.takes = {"stand_idle", "walk_start", "walk", "walk_stop", "walk_turn_left_45",
+                    "walk_turn_right_45", "turn_in_place_left_90", "turn_in_place_right_90",
+                    "jump_forward", "walk_backward", "sidestep_left", "sidestep_right"},
+          .tags = {},
+          .exclude_tags = {}};
+}
+
+// A short corridor (1.6 x 4 m, no example was recorded in one this long): bombs dropped right
+// above the character every three steps, exploding after six.
+inline Environment small_corridor() {
+  Environment env;
+  env.name = "small_corridor";
+  env.kind = ScenarioKind::kBombardment;
+  env.size_x = 1.6;
+  env.size_z = 4;
+  env.grid.heading_slots = 8;
+  env.character_radius_m = 0.2;
+  env.bombs.cell_m = 0.4;
+  env.starts = {{"stand_idle:0", 0.8, 2.1, 0, 0}, {"stand_idle:0", 0.8, 1.3, 180, 0}};
+  env.clips = corridor_clips();
+  return env;
+}
+
+// A 2.4 m square floor of four 1.2 m tiles: three fall at steps 4, 7 and 10, one stays.
+inline Environment small_floor() {
+  Environment env;
+  env.name = "small_floor";
+  env.kind = ScenarioKind::kFloor;
+  env.size_x = 2.4;
+  env.size_z = 2.4;
+  env.grid.heading_slots = 8;
+  env.character_radius_m = 0.2;
+  env.floor.tiles = {{"south west", 0, 0, 1.2, 1.2, 4},
+                     {"south east", 1.2, 0, 2.4, 1.2, 7},
+                     {"north east", 1.2, 1.2, 2.4, 2.4, 10}};
+  env.starts = {{"stand_idle:0", 0.6, 0.6, 0, 0}, {"stand_idle:0", 1.8, 1.8, 180, 0}};
+  env.clips = corridor_clips();
+  return env;
+}
+
 }  // namespace styleirl::testing
