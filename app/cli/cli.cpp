@@ -123,7 +123,8 @@ const std::vector<Command>& commands() {
        "roll the style's controller out and write the motion as BVH, the path as JSON",
        run_scenario_play},
       {{"scenario", "examples"},
-       "scenario examples [--out DIR] [--scenario navigation|map|bombardment] [--max-iter N] [--patience N] "
+       "scenario examples [--out DIR] [--scenario navigation|map|bombardment] [--max-iter N] "
+       "[--patience N] "
        "[--no-learn]",
        "remake the bundled styles' examples with their scripted controllers and learn their "
        "weights (default: assets/styles/)",

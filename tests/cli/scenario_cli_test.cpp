@@ -262,7 +262,8 @@ TEST_CASE("scenario examples: remakes examples and weights that load and replay"
       run({"scenario", "examples", "--scenario", "floor", "--out", dir.path().string()});
   CHECK(bad.code == 1);
   CHECK(bad.err ==
-        "styleirl scenario examples: --scenario must be navigation, map or bombardment, got 'floor'\n");
+        "styleirl scenario examples: --scenario must be navigation, map or bombardment, got "
+        "'floor'\n");
 }
 
 }  // namespace
