@@ -5,6 +5,7 @@
 // (x, z, heading per step), whether the goal was reached, and how far the baked take's root ends
 // from the MDP's pose (drift_m).
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -87,8 +88,11 @@ Status run_scenario_play(const std::vector<std::string>& args, std::ostream& out
   if (!start) return Error{start.error()};
   Result<std::vector<double>> w = read_weights(*o, m.mdp().feature_names());
   if (!w) return Error{w.error()};
+  const auto solve_start = std::chrono::steady_clock::now();
   Result<Solution> solved = solve(m.mdp(), *w);
   if (!solved) return Error{solved.error()};
+  const double solve_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
   const StateId s0 = m.mdp().start_states()[static_cast<size_t>(*start)];
   const Trajectory t = record_policy(m.mdp(), solved->policy, s0, static_cast<int>(*steps));
   const std::vector<WorldPose> poses = m.poses(t);
@@ -122,7 +126,9 @@ Status run_scenario_play(const std::vector<std::string>& args, std::ostream& out
   out << "], \"frames\": " << path->num_frames()
       << ", \"seconds\": " << json_number(path->seconds())
       << ", \"drift_m\": " << json_number(std::hypot(end.x() - last.x, end.z() - last.z))
-      << ", \"out\": " << json_string(*bvh) << "}\n";
+      << ", \"build_seconds\": " << json_number(m.report().seconds)
+      << ", \"solve_seconds\": " << json_number(solve_seconds) << ", \"out\": " << json_string(*bvh)
+      << "}\n";
   return {};
 }
 
