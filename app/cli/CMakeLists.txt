@@ -54,6 +54,7 @@ target_sources(styleirl_cli PRIVATE
   scenario_play_command.cpp
   scenario_learn_inputs.cpp
   scenario_examples_command.cpp
+  scenario_evaluate_command.cpp
 )
 target_link_libraries(styleirl_cli PRIVATE nlohmann_json::nlohmann_json)
 # End of scenarios.

@@ -129,6 +129,12 @@ const std::vector<Command>& commands() {
        "remake the bundled styles' examples with their scripted controllers and learn their "
        "weights (default: assets/styles/)",
        run_scenario_examples},
+      {{"scenario", "evaluate"},
+       "scenario evaluate [--scenario navigation|map|bombardment|floor] [--shipped] "
+       "[--environment FILE...] [--styles DIR] [--steps N] [--max-iter N] [--patience N]",
+       "each bundled style (learned from its examples, or shipped with --shipped) on every "
+       "environment it applies to: one JSON line of signature statistics each",
+       run_scenario_evaluate},
   };
   return list;
 }

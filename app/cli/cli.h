@@ -39,5 +39,6 @@ Status run_scenario_list(const std::vector<std::string>& args, std::ostream& out
 Status run_scenario_build(const std::vector<std::string>& args, std::ostream& out);
 Status run_scenario_play(const std::vector<std::string>& args, std::ostream& out);
 Status run_scenario_examples(const std::vector<std::string>& args, std::ostream& out);
+Status run_scenario_evaluate(const std::vector<std::string>& args, std::ostream& out);
 
 }  // namespace styleirl::cli

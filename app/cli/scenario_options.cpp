@@ -2,7 +2,11 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "app/cli/grid_world_example.h"
 #include "app/cli/json_output.h"
@@ -48,6 +52,35 @@ Result<BuiltScenario> build_from_options(const Options& o) {
   if (!mdp) return Error{*path + ": " + mdp.error()};
   out.mdp = *mdp;
   return out;
+}
+
+Result<std::vector<double>> read_style_file(const std::string& path,
+                                            const std::vector<std::string>& names) {
+  std::ifstream in(path);
+  if (!in) return Error{path + ": cannot open for reading"};
+  std::stringstream text;
+  text << in.rdbuf();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    return Error{path + ": not valid JSON: " + e.what()};
+  }
+  if (!j.is_object() || !j.contains("weights") || !j["weights"].is_array()) {
+    return Error{path + ": expected an object with \"weights\": [numbers]"};
+  }
+  std::vector<double> w;
+  for (const auto& v : j["weights"]) {
+    if (!v.is_number()) return Error{path + ": \"weights\" must hold numbers only"};
+    w.push_back(v.get<double>());
+  }
+  if (j.contains("features")) {
+    if (j["features"] != nlohmann::json(names)) {
+      return Error{path + ": its \"features\" are " + j["features"].dump() +
+                   ", the scenario's are " + nlohmann::json(names).dump()};
+    }
+  }
+  return w;
 }
 
 std::string json_strings(const std::vector<std::string>& list) {

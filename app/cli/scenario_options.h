@@ -27,6 +27,11 @@ Result<BuiltScenario> build_from_options(const Options& o);
 // The motion library of --motions (default assets/motions/), loaded once per process.
 Result<std::shared_ptr<const ClipLibrary>> library_from_options(const Options& o);
 
+// A style file: a JSON object with "weights" (and, optionally, "features", which must then
+// be the MDP's feature names in order).
+Result<std::vector<double>> read_style_file(const std::string& path,
+                                            const std::vector<std::string>& names);
+
 // A JSON array of strings.
 std::string json_strings(const std::vector<std::string>& list);
 

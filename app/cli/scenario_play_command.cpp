@@ -23,37 +23,6 @@ namespace styleirl::cli {
 
 namespace {
 
-// A style file: a JSON object with "weights" (and, optionally, "features", which must then
-// be the MDP's feature names in order).
-Result<std::vector<double>> read_style_file(const std::string& path,
-                                            const std::vector<std::string>& names) {
-  std::ifstream in(path);
-  if (!in) return Error{path + ": cannot open for reading"};
-  std::stringstream text;
-  text << in.rdbuf();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    return Error{path + ": not valid JSON: " + e.what()};
-  }
-  if (!j.is_object() || !j.contains("weights") || !j["weights"].is_array()) {
-    return Error{path + ": expected an object with \"weights\": [numbers]"};
-  }
-  std::vector<double> w;
-  for (const auto& v : j["weights"]) {
-    if (!v.is_number()) return Error{path + ": \"weights\" must hold numbers only"};
-    w.push_back(v.get<double>());
-  }
-  if (j.contains("features")) {
-    if (j["features"] != nlohmann::json(names)) {
-      return Error{path + ": its \"features\" are " + j["features"].dump() +
-                   ", the scenario's are " + nlohmann::json(names).dump()};
-    }
-  }
-  return w;
-}
-
 Result<std::vector<double>> read_weights(const Options& o, const std::vector<std::string>& names) {
   Result<std::optional<std::string>> text = o.single("weights");
   if (!text) return Error{text.error()};

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -264,6 +265,71 @@ TEST_CASE("scenario examples: remakes examples and weights that load and replay"
   CHECK(bad.err ==
         "styleirl scenario examples: --scenario must be navigation, map or bombardment, got "
         "'floor'\n");
+}
+
+}  // namespace
+
+namespace {
+
+std::map<std::string, json> by_style(const std::vector<json>& rows) {
+  std::map<std::string, json> out;
+  for (const json& r : rows) out[r["style"]] = r;
+  return out;
+}
+
+TEST_CASE("scenario evaluate: shipped navigation styles and their statistics", "[scenario]") {
+  const Run r = run({"scenario", "evaluate", "--shipped", "--scenario", "navigation"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const std::vector<json> rows = lines(r.out);
+  REQUIRE(rows.size() == 3);
+  std::map<std::string, json> s = by_style(rows);
+  for (const auto& [style, row] : s) {
+    CHECK(row["scenario"] == "navigation");
+    CHECK(row["environment"] == "navigation");
+    CHECK(row["trained_on"] == true);
+    CHECK(row["steps"].get<int>() > 0);
+  }
+  CHECK(s["backward"]["backward_share"].get<double>() > s["walk"]["backward_share"].get<double>());
+  CHECK(s["backward"]["backward_share"].get<double>() > s["run"]["backward_share"].get<double>());
+  CHECK(s["run"]["mean_speed_mps"].get<double>() > s["walk"]["mean_speed_mps"].get<double>());
+  CHECK(s["walk"]["direction_error_deg"].get<double>() < 30);
+}
+
+TEST_CASE("scenario evaluate: shipped bombardment styles on a corridor they were not trained on",
+          "[scenario]") {
+  testing::TempDir dir;
+  const std::string env = dir.file("small_corridor.json");
+  REQUIRE(save_environment(testing::small_corridor(), env).ok());
+  const Run r = run({"scenario", "evaluate", "--shipped", "--environment", env});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  std::map<std::string, json> s = by_style(lines(r.out));
+  REQUIRE(s.size() == 3);
+  for (const auto& [style, row] : s) {
+    CHECK(row["scenario"] == "bombardment");
+    CHECK(row["environment"] == "small_corridor");
+    CHECK(row["trained_on"] == false);
+    CHECK(row.contains("damage_count"));
+  }
+  const double lazy = s["procrastinating"]["moving_share"].get<double>();
+  CHECK(lazy < s["relaxed"]["moving_share"].get<double>());
+  CHECK(lazy < s["scared"]["moving_share"].get<double>());
+  const double scared = s["scared"]["mean_bomb_distance_m"].get<double>();
+  CHECK(scared > s["relaxed"]["mean_bomb_distance_m"].get<double>());
+  CHECK(scared > s["procrastinating"]["mean_bomb_distance_m"].get<double>());
+}
+
+TEST_CASE("scenario evaluate: bad options are one line", "[scenario]") {
+  const Run bad = run({"scenario", "evaluate", "--scenario", "maze"});
+  CHECK(bad.code == 1);
+  CHECK(bad.err ==
+        "styleirl scenario evaluate: --scenario must be navigation, map, bombardment or floor, "
+        "got 'maze'\n");
+  const Run missing = run({"scenario", "evaluate", "--shipped", "--styles", "/nonexistent",
+                           "--scenario", "navigation"});
+  CHECK(missing.code == 1);
+  CHECK(missing.err.find("/nonexistent/navigation_walk.style.json") != std::string::npos);
 }
 
 }  // namespace
