@@ -147,6 +147,7 @@ add_executable(styleirl_scenario_tests
   core/scenario/examples_test.cpp
   core/scenario/controllers_test.cpp
   core/scenario/hazard_test.cpp
+  core/scenario/hazard_environment_test.cpp
 )
 target_link_libraries(styleirl_scenario_tests PRIVATE styleirl_core styleirl_catch_main)
 target_compile_definitions(styleirl_scenario_tests PRIVATE STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
