@@ -10,6 +10,8 @@
 //    "examples": [{"name": "...", "environment": "map_small",
 //                  "start": {"clip": "walk:0", "x": 1.1, "z": 0.9, "heading_deg": 0},
 //                  "clips": ["walk:1", "walk_turn_left_45:0", ...]}]}
+// A bombardment or floor example cut from a long run adds its start state to "start":
+// "phase" and "bombs_z" ([older, newer], metres along the corridor or null; HazardStart).
 // Unknown keys warn, as in environment files.
 
 #include <span>
