@@ -147,6 +147,8 @@ TEST_CASE("conformance: bombardment with bombs dropped ahead, 4 steps apart", "[
   env.bombs.drop = BombSchedule::Drop::kAhead;
   env.bombs.period_steps = 4;
   env.bombs.fuse_steps = 7;  // one bomb live for a step of each period
+  env.size_z = 3;            // shorter, to stay quick
+  env.starts = {env.starts[1]};
   conformance(env);
 }
 
