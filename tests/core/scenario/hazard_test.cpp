@@ -174,17 +174,19 @@ TEST_CASE("controllers: the procrastinating style moves least, the scared one ke
   }
 }
 
-std::vector<double> shipped_weights(const std::string& style) {
+// The shipped weights of a style: the bombardment's, or (prefix "floor") the floor's own.
+std::vector<double> shipped_weights(const std::string& style, const std::string& prefix) {
   const std::string path =
-      std::string(STYLEIRL_SOURCE_DIR) + "/assets/styles/bombardment_" + style + ".style.json";
+      std::string(STYLEIRL_SOURCE_DIR) + "/assets/styles/" + prefix + "_" + style + ".style.json";
   std::ifstream f(path);
   REQUIRE(f.good());
   const nlohmann::json j = nlohmann::json::parse(f);
   return j.at("weights").get<std::vector<double>>();
 }
 
-RolloutStatistics shipped(const ScenarioMdp& m, const std::string& style, int start) {
-  const std::vector<double> w = shipped_weights(style);
+RolloutStatistics shipped(const ScenarioMdp& m, const std::string& style, int start,
+                          const std::string& prefix) {
+  const std::vector<double> w = shipped_weights(style, prefix);
   REQUIRE(static_cast<int>(w.size()) == m.mdp().num_features());
   Result<Solution> solved = solve(m.mdp(), w);
   REQUIRE(solved.ok());
@@ -195,13 +197,13 @@ RolloutStatistics shipped(const ScenarioMdp& m, const std::string& style, int st
 // The signature on an environment no example came from, summed over its starts. On a floor
 // the scared and the procrastinating style may both settle on a tile that never falls, so
 // there only the relaxed one is held to keep closer to the hazards.
-void check_shipped_signature(const Environment& env) {
+void check_shipped_signature(const Environment& env, const std::string& prefix = "bombardment") {
   const auto m = build(env);
   RolloutStatistics relaxed, scared, lazy;
   for (int start = 0; start < static_cast<int>(m->mdp().start_states().size()); ++start) {
     for (auto [style, sum] : {std::pair{"relaxed", &relaxed}, std::pair{"scared", &scared},
                               std::pair{"procrastinating", &lazy}}) {
-      const RolloutStatistics r = shipped(*m, style, start);
+      const RolloutStatistics r = shipped(*m, style, start, prefix);
       sum->moving_share += r.moving_share;
       sum->mean_bomb_distance_m += r.mean_bomb_distance_m;
       sum->damage_count += r.damage_count;
@@ -235,6 +237,21 @@ TEST_CASE("shipped bombardment styles keep their signatures on an unseen corrido
 
 TEST_CASE("shipped bombardment styles run unchanged on the falling floor", "[scenario]") {
   check_shipped_signature(testing::small_floor());
+}
+
+TEST_CASE("controllers: on a floor the procrastinating style moves least", "[scenario]") {
+  const auto m = build(testing::small_floor());
+  for (int start : {0, 1}) {
+    const RolloutStatistics relaxed = scripted(*m, "relaxed", start),
+                            scared = scripted(*m, "scared", start),
+                            lazy = scripted(*m, "procrastinating", start);
+    INFO("start " << start << ": moving " << relaxed.moving_share << " " << scared.moving_share
+                  << " " << lazy.moving_share << ", damage " << relaxed.damage_count << " "
+                  << scared.damage_count << " " << lazy.damage_count);
+    CHECK(lazy.moving_share < relaxed.moving_share);
+    CHECK(scared.damage_count <= 3);
+    CHECK(lazy.damage_count <= 3);
+  }
 }
 
 }  // namespace
