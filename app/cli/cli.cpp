@@ -123,11 +123,18 @@ const std::vector<Command>& commands() {
        "roll the style's controller out and write the motion as BVH, the path as JSON",
        run_scenario_play},
       {{"scenario", "examples"},
-       "scenario examples [--out DIR] [--scenario navigation|map] [--max-iter N] [--patience N] "
+       "scenario examples [--out DIR] [--scenario navigation|map|bombardment] [--max-iter N] "
+       "[--patience N] "
        "[--no-learn]",
        "remake the bundled styles' examples with their scripted controllers and learn their "
        "weights (default: assets/styles/)",
        run_scenario_examples},
+      {{"scenario", "evaluate"},
+       "scenario evaluate [--scenario navigation|map|bombardment|floor] [--shipped] "
+       "[--environment FILE...] [--styles DIR] [--steps N] [--max-iter N] [--patience N]",
+       "each bundled style (learned from its examples, or shipped with --shipped) on every "
+       "environment it applies to: one JSON line of signature statistics each",
+       run_scenario_evaluate},
   };
   return list;
 }

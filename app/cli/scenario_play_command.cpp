@@ -5,6 +5,7 @@
 // (x, z, heading per step), whether the goal was reached, and how far the baked take's root ends
 // from the MDP's pose (drift_m).
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -21,37 +22,6 @@
 namespace styleirl::cli {
 
 namespace {
-
-// A style file: a JSON object with "weights" (and, optionally, "features", which must then
-// be the MDP's feature names in order).
-Result<std::vector<double>> read_style_file(const std::string& path,
-                                            const std::vector<std::string>& names) {
-  std::ifstream in(path);
-  if (!in) return Error{path + ": cannot open for reading"};
-  std::stringstream text;
-  text << in.rdbuf();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    return Error{path + ": not valid JSON: " + e.what()};
-  }
-  if (!j.is_object() || !j.contains("weights") || !j["weights"].is_array()) {
-    return Error{path + ": expected an object with \"weights\": [numbers]"};
-  }
-  std::vector<double> w;
-  for (const auto& v : j["weights"]) {
-    if (!v.is_number()) return Error{path + ": \"weights\" must hold numbers only"};
-    w.push_back(v.get<double>());
-  }
-  if (j.contains("features")) {
-    if (j["features"] != nlohmann::json(names)) {
-      return Error{path + ": its \"features\" are " + j["features"].dump() +
-                   ", the scenario's are " + nlohmann::json(names).dump()};
-    }
-  }
-  return w;
-}
 
 Result<std::vector<double>> read_weights(const Options& o, const std::vector<std::string>& names) {
   Result<std::optional<std::string>> text = o.single("weights");
@@ -87,8 +57,11 @@ Status run_scenario_play(const std::vector<std::string>& args, std::ostream& out
   if (!start) return Error{start.error()};
   Result<std::vector<double>> w = read_weights(*o, m.mdp().feature_names());
   if (!w) return Error{w.error()};
+  const auto solve_start = std::chrono::steady_clock::now();
   Result<Solution> solved = solve(m.mdp(), *w);
   if (!solved) return Error{solved.error()};
+  const double solve_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
   const StateId s0 = m.mdp().start_states()[static_cast<size_t>(*start)];
   const Trajectory t = record_policy(m.mdp(), solved->policy, s0, static_cast<int>(*steps));
   const std::vector<WorldPose> poses = m.poses(t);
@@ -122,7 +95,9 @@ Status run_scenario_play(const std::vector<std::string>& args, std::ostream& out
   out << "], \"frames\": " << path->num_frames()
       << ", \"seconds\": " << json_number(path->seconds())
       << ", \"drift_m\": " << json_number(std::hypot(end.x() - last.x, end.z() - last.z))
-      << ", \"out\": " << json_string(*bvh) << "}\n";
+      << ", \"build_seconds\": " << json_number(m.report().seconds)
+      << ", \"solve_seconds\": " << json_number(solve_seconds) << ", \"out\": " << json_string(*bvh)
+      << "}\n";
   return {};
 }
 
