@@ -4,6 +4,7 @@ add_library(styleirl_studio_lib STATIC
   automation.cpp
   change_settings.cpp
   clip_browser_dock.cpp
+  demo_project.cpp
   environment_shapes.cpp
   environments_dock.cpp
   examples_dock.cpp
@@ -13,14 +14,19 @@ add_library(styleirl_studio_lib STATIC
   main_window.cpp
   main_window_file.cpp
   main_window_menus.cpp
+  main_window_preview.cpp
   motion_controller.cpp
   motion_worker.cpp
   playback.cpp
   playback_bar.cpp
   playback_clock.cpp
+  preview_controller.cpp
+  preview_dock.cpp
   project_data.cpp
   project_document.cpp
   project_file.cpp
+  scenario_items.cpp
+  scenario_worker.cpp
   section_dock.cpp
   studio_app.cpp
   studio_log.cpp

@@ -16,6 +16,8 @@
 #include "app/studio/main_window.h"
 #include "app/studio/motion_controller.h"
 #include "app/studio/playback.h"
+#include "app/studio/preview_controller.h"
+#include "app/studio/preview_dock.h"
 #include "app/studio/viewport_widget.h"
 
 namespace styleirl::studio {
@@ -27,19 +29,36 @@ void fail(const QString& message) {
   QCoreApplication::exit(1);
 }
 
+// Whether what the window should show plays: with a style to preview, its solved and baked
+// take (an error of the preview's fails); without, the playback's take.
+bool preview_ready(MainWindow& window, QString* error) {
+  PreviewController* p = window.preview();
+  if (window.preview_dock()->style_name().isEmpty()) return window.playback()->path() != nullptr;
+  if (p->busy()) return false;
+  if (!p->last_error().isEmpty()) *error = p->last_error();
+  return p->current() && window.playback()->path() == p->current()->path;
+}
+
 // Calls then() once the playback has a take, or fails after a minute.
 void when_playing(MainWindow& window, std::function<void()> then) {
   auto timeout = std::make_shared<QTimer>();
   timeout->setSingleShot(true);
   QObject::connect(timeout.get(), &QTimer::timeout, &window, [&window] {
     fail(window.last_error().isEmpty()
-             ? QApplication::translate("Automation", "no take to play after 60 s")
+             ? QApplication::translate("Automation", "no take to play after 120 s")
              : window.last_error());
   });
-  timeout->start(60000);
+  timeout->start(120000);
   auto check = std::make_shared<std::function<void()>>();
   *check = [&window, then, timeout, check] {
-    if (window.playback()->path()) {
+    QString preview_error;
+    const bool ready = preview_ready(window, &preview_error);
+    if (!preview_error.isEmpty()) {
+      timeout->stop();
+      fail(preview_error);
+      return;
+    }
+    if (ready) {
       timeout->stop();
       QTimer::singleShot(200, &window, then);  // let the docks settle first
       return;

@@ -13,6 +13,7 @@
 #include "core/motion/graph/motion_graph.h"
 #include "core/motion/graph/motion_library.h"
 #include "core/motion/playback/clip_path.h"
+#include "core/scenario/clip_library.h"
 
 namespace styleirl::studio {
 
@@ -22,6 +23,9 @@ struct LoadedMotion {
   MotionGraph graph;
   QStringList clip_names;  // one per clip: the take's file name, and the clip's place in it
   QStringList warnings;    // files left out, takes with problems
+  // The same clips, in the same order, as the scenarios build on them (clip_library.h); null
+  // when they could not be made (a warning says why).
+  std::shared_ptr<const ClipLibrary> scenario_clips;
 
   int num_clips() const { return static_cast<int>(library.clips.size()); }
 };

@@ -17,6 +17,8 @@
 #include "app/studio/motion_controller.h"
 #include "app/studio/playback.h"
 #include "app/studio/playback_bar.h"
+#include "app/studio/preview_dock.h"
+#include "app/studio/scenario_items.h"
 #include "app/studio/studio_log.h"
 #include "app/studio/styles_dock.h"
 #include "app/studio/undo_dock.h"
@@ -47,7 +49,8 @@ MainWindow::MainWindow(QWidget* parent)
   statusBar()->addPermanentWidget(busy_);
 
   connect(motion_, &MotionController::warning, log_, &StudioLog::warning);
-  connect(motion_, &MotionController::busy_changed, busy_, &QWidget::setVisible);
+  connect(motion_, &MotionController::busy_changed, this, &MainWindow::update_busy);
+  create_preview();
   connect(motion_, &MotionController::library_changed, clips_dock_, &ClipBrowserDock::set_motion);
   connect(motion_, &MotionController::library_changed, this, [this](const LoadedMotionPtr& m) {
     playback_->set_library_names(m ? m->clip_names : QStringList());
@@ -123,6 +126,8 @@ void MainWindow::set_document(std::unique_ptr<ProjectDocument> doc) {
   environments_dock_->show_items(d->data().environments);
   examples_dock_->show_items(d->data().examples);
   styles_dock_->show_items(d->data().styles);
+  preview_dock_->set_document(d);
+  motion_->set_wander_enabled(d->data().styles.isEmpty());
   actions_->bind_undo(d->undo_stack());
   connect(d, &ProjectDocument::modified_changed, this, &MainWindow::update_title);
   connect(d, &ProjectDocument::file_path_changed, this, &MainWindow::update_title);
@@ -155,8 +160,13 @@ void MainWindow::on_item_selected(int section, int row) {
   inspector_dock_->show_item(items[row].name, items[row].json);
   if (s == Section::environments) {
     QStringList problems;
-    viewport_->set_environment(environment_shapes(items[row].json, &problems));
+    Result<Environment> env = environment_of(items[row]);
+    viewport_->set_environment(env ? shapes_of(*env)
+                                   : environment_shapes(items[row].json, &problems));
     for (const QString& p : problems) log_->warning(p);
+    preview_dock_->set_environment(row);
+  } else if (s == Section::styles) {
+    preview_dock_->select_style(items[row].name);
   }
 }
 

@@ -29,6 +29,8 @@ class InspectorDock;
 class LogDock;
 class MotionController;
 class Playback;
+class PreviewController;
+class PreviewDock;
 class PlaybackBar;
 class SectionDock;
 class StudioLog;
@@ -60,6 +62,8 @@ class MainWindow : public QMainWindow {
   ViewportWidget* viewport() const { return viewport_; }
   Playback* playback() const { return playback_; }
   MotionController* motion() const { return motion_; }
+  PreviewController* preview() const { return preview_; }
+  PreviewDock* preview_dock() const { return preview_dock_; }
   StudioLog* log() const { return log_; }
   ClipBrowserDock* clip_browser() const { return clips_dock_; }
   QString last_error() const { return last_error_; }
@@ -75,6 +79,9 @@ class MainWindow : public QMainWindow {
   void create_actions();
   void create_menus();
   void create_docks();
+  // The scenario preview's controller and dock, and their connections (main_window_preview.cpp).
+  void create_preview();
+  void update_busy();
   void set_document(std::unique_ptr<ProjectDocument> doc);
   void update_title();
   void show_error(const QString& title, const QString& text);
@@ -92,6 +99,8 @@ class MainWindow : public QMainWindow {
   StudioLog* log_;
   Playback* playback_;
   MotionController* motion_;
+  PreviewController* preview_ = nullptr;
+  PreviewDock* preview_dock_ = nullptr;
   ViewportWidget* viewport_;
   PlaybackBar* playback_bar_ = nullptr;
   EnvironmentsDock* environments_dock_ = nullptr;

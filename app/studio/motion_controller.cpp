@@ -53,7 +53,7 @@ void MotionController::load_library(const ProjectData& data) {
 
 void MotionController::play_wander(const ProjectSettings& settings) {
   wander_settings_ = settings;
-  if (!motion_ || pending_load_) return;  // played when the library is in
+  if (!motion_ || pending_load_ || !wander_enabled_) return;  // played when the library is in
   std::vector<ClipTags> tags;
   for (const LibraryClip& c : motion_->library.clips) tags.push_back(c.tags);
   const std::vector<int> ids = wander_path(motion_->graph, tags, settings.wander_clips,

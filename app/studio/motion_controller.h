@@ -30,6 +30,8 @@ class MotionController : public QObject {
   void load_library(const ProjectData& data);
   // Bakes the wander path of the loaded library (see wander_path.h).
   void play_wander(const ProjectSettings& settings);
+  // Off: play_wander does nothing (a project with styles previews them instead).
+  void set_wander_enabled(bool on) { wander_enabled_ = on; }
   // Bakes one clip of the loaded library (the clip browser's preview).
   void play_clip(int clip);
 
@@ -60,6 +62,7 @@ class MotionController : public QObject {
   QString loaded_key_, requested_key_;  // path and options of motion_ / of the newest load
   int load_generation_ = 0, bake_generation_ = 0;
   int pending_load_ = 0, pending_bake_ = 0;
+  bool wander_enabled_ = true;
   QVector<int> bake_clips_;
   QString bake_label_;
 };

@@ -61,8 +61,15 @@ LoadOutcome load_motion_library(const LibraryRequest& request) {
     for (const std::string& w : t.warnings) warnings << QString::fromStdString(w);
   }
   QStringList names = clip_names(lib);
-  out.motion = std::make_shared<const LoadedMotion>(
-      LoadedMotion{request.path, std::move(lib), std::move(*graph), names, warnings});
+  std::shared_ptr<const ClipLibrary> scenario_clips;
+  if (Result<ClipLibrary> clips = ClipLibrary::make(lib, *graph); clips) {
+    scenario_clips = std::make_shared<const ClipLibrary>(std::move(*clips));
+  } else {
+    warnings << tr("the scenarios cannot use this motion library: %1")
+                    .arg(QString::fromStdString(clips.error()));
+  }
+  out.motion = std::make_shared<const LoadedMotion>(LoadedMotion{
+      request.path, std::move(lib), std::move(*graph), names, warnings, scenario_clips});
   return out;
 }
 

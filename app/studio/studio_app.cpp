@@ -7,7 +7,9 @@
 #include <QSurfaceFormat>
 
 #include "app/studio/automation.h"
+#include "app/studio/demo_project.h"
 #include "app/studio/main_window.h"
+#include "app/studio/preview_dock.h"
 #include "app/studio/studio_options.h"
 
 namespace styleirl::studio {
@@ -55,6 +57,15 @@ int run_studio(int argc, char** argv) {
     std::printf("%s\n", studio_usage());
     return 0;
   }
+  if (!o.write_demo.empty()) {
+    QString error;
+    if (!write_demo_project(QString::fromStdString(o.write_demo), &error)) {
+      std::fprintf(stderr, "styleirl-studio: %s\n", qPrintable(error));
+      return 1;
+    }
+    std::printf("%s\n", o.write_demo.c_str());
+    return 0;
+  }
   set_default_gl_format();
   std::vector<char*> qt_argv;
   for (std::string& a : o.qt_args) qt_argv.push_back(a.data());
@@ -81,6 +92,15 @@ int run_studio(int argc, char** argv) {
     for (const ProjectItem& e : window.document()->data().environments) names << e.name;
     std::fprintf(stderr, "styleirl-studio: %s has no environment called \"%s\" (it has: %s)\n",
                  qPrintable(window.document()->display_name()), o.environment.c_str(),
+                 qPrintable(names.join(QStringLiteral(", "))));
+    return 2;
+  }
+  if (!o.preview_style.empty() &&
+      !window.preview_dock()->select_style(QString::fromStdString(o.preview_style))) {
+    QStringList names;
+    for (const ProjectItem& e : window.document()->data().styles) names << e.name;
+    std::fprintf(stderr, "styleirl-studio: %s has no style called \"%s\" (it has: %s)\n",
+                 qPrintable(window.document()->display_name()), o.preview_style.c_str(),
                  qPrintable(names.join(QStringLiteral(", "))));
     return 2;
   }

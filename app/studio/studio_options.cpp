@@ -59,8 +59,9 @@ bool is_qt_option(const std::string& arg) {
 }  // namespace
 
 const char* studio_usage() {
-  return "usage: styleirl-studio [PROJECT] [--environment NAME] [--screenshot FILE "
-         "[--at SECONDS]] [--bench-frames N] [Qt options]";
+  return "usage: styleirl-studio [PROJECT] [--environment NAME] [--preview-style NAME] "
+         "[--screenshot FILE [--at SECONDS]] [--bench-frames N] [Qt options]\n"
+         "       styleirl-studio --write-demo FILE";
 }
 
 ParsedOptions parse_studio_options(int argc, const char* const* argv) {
@@ -83,6 +84,12 @@ ParsedOptions parse_studio_options(int argc, const char* const* argv) {
       if (!value(o.environment) || o.environment.empty()) {
         return {{}, "--environment needs a NAME"};
       }
+    } else if (arg == "--preview-style") {
+      if (!value(o.preview_style) || o.preview_style.empty()) {
+        return {{}, "--preview-style needs a NAME"};
+      }
+    } else if (arg == "--write-demo") {
+      if (!value(o.write_demo) || o.write_demo.empty()) return {{}, "--write-demo needs a FILE"};
     } else if (arg == "--at") {
       if (!value(v) || !parse_double(v, o.at_seconds) || o.at_seconds < 0) {
         return {{}, "--at needs a time in seconds, 0 or more"};

@@ -1,12 +1,15 @@
 #pragma once
 // The studio's own command line, parsed before QApplication exists (QApplication then takes
 // Qt's options, such as -style and -platform, from what is left):
-//   styleirl-studio [PROJECT] [--environment NAME] [--screenshot FILE [--at SECONDS]]
-//                   [--bench-frames N]
+//   styleirl-studio [PROJECT] [--environment NAME] [--preview-style NAME]
+//                   [--screenshot FILE [--at SECONDS]] [--bench-frames N]
+//   styleirl-studio --write-demo FILE
 // --screenshot renders the main window once the preview plays, at SECONDS into it, writes
 // FILE (PNG) and exits; --environment shows that environment of the project (exit 2 when it
 // has none of that name); --bench-frames draws N frames in a 1280x720 viewport and prints one
-// JSON line (fps, frame_ms_p50, frame_ms_p95) before exiting.
+// JSON line (fps, frame_ms_p50, frame_ms_p95) before exiting. --preview-style previews that
+// style (exit 2 when the project has none of that name); --screenshot then waits until it is
+// solved and baked. --write-demo writes the demo project made from assets/ (demo_project.h).
 
 #include <optional>
 #include <string>
@@ -17,7 +20,9 @@ namespace styleirl::studio {
 struct StudioOptions {
   std::string project;  // empty: the last project, or the demo
   std::string screenshot;
-  std::string environment;  // empty: the project's first
+  std::string environment;    // empty: the project's first
+  std::string preview_style;  // empty: the first style that fits the environment
+  std::string write_demo;
   double at_seconds = 1.0;
   int bench_frames = 0;
   bool help = false;

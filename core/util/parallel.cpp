@@ -7,6 +7,13 @@
 
 namespace styleirl {
 
+namespace {
+thread_local int thread_cap = 0;
+}  // namespace
+
+ThreadCap::ThreadCap(int limit) : previous_(thread_cap) { thread_cap = limit > 0 ? limit : 0; }
+ThreadCap::~ThreadCap() { thread_cap = previous_; }
+
 int worker_count() {
   static const int count = [] {
     if (const char* env = std::getenv("STYLEIRL_THREADS")) {
@@ -15,7 +22,7 @@ int worker_count() {
     }
     return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   }();
-  return count;
+  return thread_cap > 0 ? std::min(count, thread_cap) : count;
 }
 
 void parallel_for(int64_t begin, int64_t end, const std::function<void(int64_t, int64_t)>& body,

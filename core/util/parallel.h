@@ -17,8 +17,22 @@
 namespace styleirl {
 
 // Number of worker threads: STYLEIRL_THREADS if set to a positive integer, else the
-// hardware concurrency (at least 1).
+// hardware concurrency (at least 1); at most the calling thread's cap (ThreadCap) when it has one.
 int worker_count();
+
+// Caps worker_count() on the thread that makes it, for its lifetime (caps nest; the innermost
+// holds). The studio's preview worker takes one while a preview plays, so the solver leaves the
+// renderer its share of the cores. limit <= 0: no cap.
+class ThreadCap {
+ public:
+  explicit ThreadCap(int limit);
+  ~ThreadCap();
+  ThreadCap(const ThreadCap&) = delete;
+  ThreadCap& operator=(const ThreadCap&) = delete;
+
+ private:
+  int previous_;
+};
 
 // threads: how many run the chunks (0: worker_count()), at most one per 1,024 indices.
 void parallel_for(int64_t begin, int64_t end, const std::function<void(int64_t, int64_t)>& body,

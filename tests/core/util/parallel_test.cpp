@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <mutex>
+#include <set>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -76,6 +77,32 @@ TEST_CASE("parallel_for gives a slowed thread's share to the others", "[util]") 
   INFO("caller took the stalled chunk: " << (stalled == caller));
   CHECK(done_by_stalled + done_by_other == n);
   CHECK(done_by_other >= n * 3 / 4);
+}
+
+TEST_CASE("ThreadCap caps worker_count on its own thread only, and nests", "[util]") {
+  const int uncapped = worker_count();
+  {
+    const ThreadCap cap(1);
+    CHECK(worker_count() == 1);
+    int other = 0;
+    std::thread t([&] { other = worker_count(); });
+    t.join();
+    CHECK(other == uncapped);  // another thread keeps its own count
+    {
+      const ThreadCap none(0);
+      CHECK(worker_count() == uncapped);
+    }
+    CHECK(worker_count() == 1);
+    // parallel_for on the capped thread runs every chunk on it.
+    std::set<std::thread::id> threads;
+    std::mutex mutex;
+    parallel_for(0, 1 << 20, [&](int64_t, int64_t) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      threads.insert(std::this_thread::get_id());
+    });
+    CHECK(threads.size() == 1);
+  }
+  CHECK(worker_count() == uncapped);
 }
 
 }  // namespace
