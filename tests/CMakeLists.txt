@@ -243,6 +243,9 @@ studio_gui_tests(styleirl_studio_window_tests studio/studio_window_test.cpp
 studio_gui_tests(styleirl_studio_project_tests studio/studio_project_test.cpp
   saveAndReopenLoseNothing corruptFileGivesAMessageAndLosesNothing aMissingMotionLibraryIsNamed
   aLockedProjectIsRefused unsavedChangesAreAskedAbout)
+studio_gui_tests(styleirl_studio_preview_tests studio/studio_preview_test.cpp
+  previewSolvesOnTheWorkerThread anotherStyleAndStartSupersede anyEnvironmentOfTheScenario
+  aStyleThatDoesNotFitGivesOneMessage)
 
 # The binary: --screenshot writes a picture and exits 0; a bad option exits 2 naming it.
 add_test(NAME "studio: binary takes a screenshot"
@@ -257,7 +260,7 @@ add_test(NAME "studio: binary refuses an unknown environment"
 set_tests_properties("studio: binary refuses an unknown environment" PROPERTIES LABELS studio
                      RESOURCE_LOCK xvfb
                      ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/studio_config"
-                     PASS_REGULAR_EXPRESSION "no environment called \"Nowhere\" \\(it has: Open ground, Obstacle map\\)\nexit=2\n$")
+                     PASS_REGULAR_EXPRESSION "no environment called \"Nowhere\" \\(it has: map_crates, map_pillars_8m, map_hurdles_10m, navigation, map_corridor_11m, map_garden_9m, map_maze_12m, map_open_6m, map_scatter_12m, map_wall_gap_10m\\)\nexit=2\n$")
 add_test(NAME "studio: binary names a corrupt project and exits 1"
          COMMAND sh -c "printf '{\"format\": ' > $2 && $0 -a -s '-screen 0 1600x1000x24' $1 $2 --screenshot x.png 2>&1; echo exit=$?"
                  ${STYLEIRL_XVFB_RUN} $<TARGET_FILE:styleirl-studio>

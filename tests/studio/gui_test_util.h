@@ -50,7 +50,8 @@ inline std::unique_ptr<MainWindow> demo_window() {
   w->resize(1500, 920);
   w->show();
   if (!QTest::qWaitForWindowExposed(w.get()) || !w->open_demo()) return nullptr;
-  if (!QTest::qWaitFor([&] { return w->playback()->path() != nullptr; }, 30000)) return nullptr;
+  // The demo previews a style: its MDP is built and solved first (seconds on a busy machine).
+  if (!QTest::qWaitFor([&] { return w->playback()->path() != nullptr; }, 90000)) return nullptr;
   return w;
 }
 

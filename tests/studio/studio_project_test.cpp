@@ -152,7 +152,7 @@ class StudioProjectTest : public QObject {
     QCOMPARE(n.left + n.right, 0);  // the ground, and no character
     // After a project whose library loads, one whose library is missing shows none of it.
     QVERIFY(window_->open_demo());
-    QTRY_VERIFY_WITH_TIMEOUT(window_->playback()->path() != nullptr, 30000);
+    QTRY_VERIFY_WITH_TIMEOUT(window_->playback()->path() != nullptr, 90000);
     QVERIFY(window_->open_project(path));
     QTRY_VERIFY_WITH_TIMEOUT(!window_->motion()->busy(), 30000);
     QVERIFY(!window_->playback()->path());

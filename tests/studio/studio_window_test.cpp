@@ -35,6 +35,7 @@
 #include "app/studio/motion_controller.h"
 #include "app/studio/playback.h"
 #include "app/studio/playback_bar.h"
+#include "app/studio/preview_controller.h"
 #include "app/studio/project_file.h"
 #include "app/studio/studio_app.h"
 #include "app/studio/studio_log.h"
@@ -66,13 +67,16 @@ class StudioWindowTest : public QObject {
     // Opened by its path, the demo is still a copy: saving never writes over it.
     QVERIFY(w.open_project(demo_project_path()));
     QVERIFY(w.document()->file_path().isEmpty());
-    QTRY_VERIFY_WITH_TIMEOUT(w.playback()->path() != nullptr && !w.motion()->busy(), 30000);
-    QCOMPARE(w.document()->data().environments.size(), 2);
+    QTRY_VERIFY_WITH_TIMEOUT(w.preview()->current() && !w.preview()->busy() && !w.motion()->busy(),
+                             90000);
+    QCOMPARE(w.document()->data().environments.size(), 10);
     QVERIFY(w.motion()->motion());
     QCOMPARE(w.clip_browser()->num_rows(), w.motion()->motion()->num_clips());
     QVERIFY(w.clip_browser()->num_rows() > 100);
     QVERIFY(w.playback()->clock().playing());
-    QVERIFY(w.playback()->path()->num_clips() == w.document()->data().settings.wander_clips);
+    // It plays the first style previewed in the first environment, not a wander.
+    QCOMPARE(w.playback()->path(), w.preview()->current()->path);
+    QCOMPARE(w.playback()->label(), QStringLiteral("normal in map_crates"));
     QCOMPARE(w.log()->num_warnings(), 0);
     // The state overlay says where the character is, and View > Character State hides it.
     auto* overlay = w.viewport()->findChild<QLabel*>(QStringLiteral("StateOverlay"));

@@ -1,0 +1,142 @@
+// The studio's preview as a user meets it, under Xvfb: the demo opens on a style moving in its
+// environment, solved on the scenario worker's thread (never the UI thread, checked by thread
+// identity), with a busy indicator while it works; another style, another start and an
+// environment no example came from preview too; a style whose features do not fit gives one
+// message and keeps the window as it was.
+
+#include <QComboBox>
+#include <QProgressBar>
+#include <QSignalSpy>
+#include <QStatusBar>
+#include <QTest>
+#include <QThread>
+
+#include "app/studio/main_window.h"
+#include "app/studio/playback.h"
+#include "app/studio/preview_controller.h"
+#include "app/studio/preview_dock.h"
+#include "app/studio/studio_log.h"
+#include "tests/studio/gui_test_util.h"
+
+using namespace styleirl::studio;
+using namespace styleirl::studio::testing;
+
+namespace {
+
+// The native id of a QThread, read on it.
+Qt::HANDLE id_of(QThread* thread) {
+  QObject probe;
+  probe.moveToThread(thread);
+  Qt::HANDLE id = nullptr;
+  QMetaObject::invokeMethod(
+      &probe, [&id] { id = QThread::currentThreadId(); }, Qt::BlockingQueuedConnection);
+  probe.moveToThread(nullptr);
+  return id;
+}
+
+bool settled(MainWindow& w) { return w.preview()->current() && !w.preview()->busy(); }
+
+}  // namespace
+
+class StudioPreviewTest : public QObject {
+  Q_OBJECT
+
+ private:
+  std::unique_ptr<MainWindow> window_;
+
+ private slots:
+  void cleanup() { window_.reset(); }
+
+  void previewSolvesOnTheWorkerThread() {
+    window_ = demo_window();
+    QVERIFY(window_);
+    MainWindow& w = *window_;
+    QTRY_VERIFY_WITH_TIMEOUT(settled(w), 90000);
+    const PreviewResultPtr r = w.preview()->current();
+    QCOMPARE(r->label, QStringLiteral("normal in map_crates"));
+    QCOMPARE(w.playback()->path(), r->path);
+    QVERIFY(w.playback()->clock().playing());
+    // Built and solved on the worker's thread, which is not the UI thread.
+    QVERIFY(r->work_thread != QThread::currentThreadId());
+    QCOMPARE(r->work_thread, id_of(w.preview()->worker_thread()));
+    QVERIFY(r->built);
+    // The controller reaches the goal, and the examples recorded here replay.
+    const styleirl::WorldPose end = r->controller_path.back();
+    QVERIFY(r->mdp->environment().goal->contains(end.x, end.z));
+    QCOMPARE(static_cast<int>(r->example_paths.size()), 3);
+    // While the take plays, the solver leaves the renderer a core.
+    QCOMPARE(w.preview()->solver_threads(), preview_solver_threads());
+    QVERIFY(w.preview_dock()->status_text().contains(QStringLiteral("solved in")));
+    QCOMPARE(w.log()->num_warnings(), 0);
+  }
+
+  void anotherStyleAndStartSupersede() {
+    window_ = demo_window();
+    QVERIFY(window_);
+    MainWindow& w = *window_;
+    QTRY_VERIFY_WITH_TIMEOUT(settled(w), 90000);
+    const PreviewResultPtr first = w.preview()->current();
+    auto* busy = w.statusBar()->findChild<QProgressBar*>();
+    QVERIFY(busy);
+    // Two requests at once: the second supersedes the first, and only it is shown.
+    const int sent = w.preview()->requests_sent();
+    QVERIFY(w.preview_dock()->select_style(QStringLiteral("watchful")));
+    QVERIFY(w.preview()->busy());
+    QVERIFY(busy->isVisible());
+    QVERIFY(w.preview_dock()->select_style(QStringLiteral("playful")));
+    QCOMPARE(w.preview()->requests_sent(), sent + 2);
+    QTRY_VERIFY_WITH_TIMEOUT(settled(w) && w.preview()->current() != first, 90000);
+    QCOMPARE(w.preview()->current()->label, QStringLiteral("playful in map_crates"));
+    QVERIFY(!busy->isVisible());
+    QVERIFY(!w.preview()->current()->built);  // the MDP came from the cache
+    QVERIFY(w.preview()->current()->policy_hash != first->policy_hash);
+    // Another start: the character begins there.
+    const PreviewResultPtr playful = w.preview()->current();
+    QVERIFY(w.preview_dock()->select_start(2));
+    QTRY_VERIFY_WITH_TIMEOUT(settled(w) && w.preview()->current() != playful, 90000);
+    const styleirl::WorldPose start = w.preview()->current()->controller_path.front();
+    QVERIFY(std::abs(start.x - 6.5) < 0.2 && std::abs(start.z - 1.0) < 0.2);
+    QCOMPARE(w.playback()->path(), w.preview()->current()->path);
+  }
+
+  void anyEnvironmentOfTheScenario() {
+    window_ = demo_window();
+    QVERIFY(window_);
+    MainWindow& w = *window_;
+    QTRY_VERIFY_WITH_TIMEOUT(settled(w), 90000);
+    // No example was recorded in the garden; the style previews there all the same.
+    QVERIFY(w.select_environment(QStringLiteral("map_open_6m")));
+    QTRY_VERIFY_WITH_TIMEOUT(
+        settled(w) && w.preview()->current()->environment == QStringLiteral("map_open_6m"), 90000);
+    QVERIFY(w.preview()->current()->example_paths.empty());
+    // The navigation environment takes a navigation style by itself.
+    QVERIFY(w.select_environment(QStringLiteral("navigation")));
+    QTRY_VERIFY_WITH_TIMEOUT(
+        settled(w) && w.preview()->current()->environment == QStringLiteral("navigation"), 90000);
+    QCOMPARE(w.preview_dock()->style_name(), QStringLiteral("backward"));
+    QCOMPARE(w.playback()->path(), w.preview()->current()->path);
+  }
+
+  void aStyleThatDoesNotFitGivesOneMessage() {
+    window_ = demo_window();
+    QVERIFY(window_);
+    MainWindow& w = *window_;
+    QTRY_VERIFY_WITH_TIMEOUT(settled(w), 90000);
+    const PreviewResultPtr shown = w.preview()->current();
+    QSignalSpy messages(w.log(), &StudioLog::message);
+    QVERIFY(w.preview_dock()->select_style(QStringLiteral("walk")));  // navigation, on a map
+    QTRY_VERIFY_WITH_TIMEOUT(!w.preview()->busy(), 90000);
+    QCOMPARE(messages.count(), 1);
+    const QString text = messages.front().at(1).toString();
+    QVERIFY2(text.contains(QStringLiteral("style 'walk' (navigation) has the features")) &&
+                 text.contains(QStringLiteral("cannot be previewed here")),
+             qPrintable(text));
+    QVERIFY(w.statusBar()->currentMessage().contains(QStringLiteral("style 'walk'")));
+    QCOMPARE(w.preview()->current(), shown);  // the last preview still plays
+    QCOMPARE(w.playback()->path(), shown->path);
+  }
+};
+
+int main(int argc, char** argv) { return run_gui_test<StudioPreviewTest>(argc, argv); }
+
+#include "studio_preview_test.moc"
