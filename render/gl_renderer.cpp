@@ -87,6 +87,16 @@ struct GlRenderer::Impl {
               const Rgb* override_color);
   void ground_and_grid(QOpenGLFunctions* gl, const Scene& scene);
   void shadows(QOpenGLFunctions* gl, const Scene& scene);
+  // The floor's overlays: heat-map tiles grouped by colour, then each path; a group's mesh is
+  // uploaded again only when its vertices change.
+  struct Overlay {
+    GlMesh mesh;
+    std::vector<float> vertices;
+  };
+  std::vector<std::unique_ptr<Overlay>> overlays;
+  void draw_overlay(QOpenGLFunctions* gl, size_t k, std::vector<float>&& vertices, Rgb c,
+                    float alpha);
+  void floor_overlays(QOpenGLFunctions* gl, const Scene& scene);
 
   int u_model = -1, u_normal = -1, u_flatten = -1, u_view_proj = -1, u_color = -1, u_light = -1,
       u_lit = -1;
@@ -135,6 +145,8 @@ void GlRenderer::release() {
        {&d_->sphere, &d_->cylinder, &d_->cube, &d_->ground, &d_->minor_lines, &d_->major_lines}) {
     m->release();
   }
+  for (auto& o : d_->overlays) o->mesh.release();
+  d_->overlays.clear();
   d_->program.reset();
   d_->grid_valid = false;
 }
@@ -192,6 +204,42 @@ void GlRenderer::Impl::ground_and_grid(QOpenGLFunctions* gl, const Scene& scene)
   mesh(gl, major_lines, Mat4::Identity(), Rgb{0.50f, 0.52f, 0.55f}, 1, 0);
 }
 
+void GlRenderer::Impl::draw_overlay(QOpenGLFunctions* gl, size_t k, std::vector<float>&& vertices,
+                                    Rgb c, float alpha) {
+  if (k >= overlays.size()) overlays.push_back(std::make_unique<Overlay>());
+  Overlay& o = *overlays[k];
+  if (o.vertices != vertices) {
+    o.vertices = std::move(vertices);
+    o.mesh.upload(gl, o.vertices, GL_TRIANGLES);
+  }
+  mesh(gl, o.mesh, Mat4::Identity(), c, alpha, 0);
+}
+
+void GlRenderer::Impl::floor_overlays(QOpenGLFunctions* gl, const Scene& scene) {
+  size_t k = 0;
+  std::vector<Rgb> colors;
+  for (const FloorTile& t : scene.tiles) {
+    const bool seen = std::any_of(colors.begin(), colors.end(), [&](const Rgb& c) {
+      return c.r == t.color.r && c.g == t.color.g && c.b == t.color.b;
+    });
+    if (!seen) colors.push_back(t.color);
+  }
+  for (const Rgb& c : colors) {
+    std::vector<float> v;
+    for (const FloorTile& t : scene.tiles) {
+      if (t.color.r == c.r && t.color.g == c.g && t.color.b == c.b) {
+        append_rectangle(t.min, t.max, 0.001f, v);
+      }
+    }
+    draw_overlay(gl, k++, std::move(v), c, 0.6f);
+  }
+  for (const FloorPath& p : scene.paths) {
+    std::vector<float> v;
+    append_ribbon(p.points, p.width, 0.005f, v);
+    draw_overlay(gl, k++, std::move(v), p.color, 0.95f);
+  }
+}
+
 void GlRenderer::Impl::shadows(QOpenGLFunctions* gl, const Scene& scene) {
   // Each shadow pixel is darkened once, however many shapes cover it.
   gl->glEnable(GL_STENCIL_TEST);
@@ -228,6 +276,7 @@ void GlRenderer::draw(const Scene& scene, const OrbitCamera& camera, int width, 
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_FALSE);
+  d.floor_overlays(this, scene);
   if (scene.shadows) d.shadows(this, scene);
   for (const Box& b : scene.boxes) {
     if (b.kind == BoxKind::goal) {

@@ -1,5 +1,6 @@
 #include "render/meshes.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "render/scene.h"
@@ -107,6 +108,52 @@ std::vector<float> grid_lines(const Grid& grid, bool major) {
     push(v, cx + e, 0, cz + d, 0, 1, 0);
   }
   return v;
+}
+
+namespace {
+
+void flat_vertex(const Eigen::Vector2f& p, float height, std::vector<float>& out) {
+  out.insert(out.end(), {p.x(), height, p.y(), 0.0f, 1.0f, 0.0f});
+}
+
+void flat_quad(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eigen::Vector2f& c,
+               const Eigen::Vector2f& d, float height, std::vector<float>& out) {
+  for (const Eigen::Vector2f* p : {&a, &b, &c, &a, &c, &d}) flat_vertex(*p, height, out);
+}
+
+}  // namespace
+
+void append_ribbon(const std::vector<Eigen::Vector2f>& points, float width, float height,
+                   std::vector<float>& out) {
+  std::vector<Eigen::Vector2f> p;
+  for (const Eigen::Vector2f& q : points) {
+    if (p.empty() || (q - p.back()).norm() > 1e-5f) p.push_back(q);
+  }
+  if (p.size() < 2) return;
+  const float h = 0.5f * width;
+  auto normal = [&](size_t i) {  // of segment i to i + 1
+    const Eigen::Vector2f d = (p[i + 1] - p[i]).normalized();
+    return Eigen::Vector2f(-d.y(), d.x());
+  };
+  // The offset at each point: the mitre of its two segments, bounded at sharp turns.
+  std::vector<Eigen::Vector2f> offset(p.size());
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Eigen::Vector2f n0 = normal(i == 0 ? 0 : i - 1);
+    const Eigen::Vector2f n1 = normal(i + 1 < p.size() ? i : i - 1);
+    const Eigen::Vector2f m = (n0 + n1).normalized();
+    const float cos_half = std::max(0.35f, m.dot(n1));
+    offset[i] = m.allFinite() ? m * (h / cos_half) : n1 * h;
+  }
+  for (size_t i = 0; i + 1 < p.size(); ++i) {
+    flat_quad(p[i] - offset[i], p[i + 1] - offset[i + 1], p[i + 1] + offset[i + 1],
+              p[i] + offset[i], height, out);
+  }
+}
+
+void append_rectangle(const Eigen::Vector2f& min, const Eigen::Vector2f& max, float height,
+                      std::vector<float>& out) {
+  flat_quad(min, Eigen::Vector2f(max.x(), min.y()), max, Eigen::Vector2f(min.x(), max.y()), height,
+            out);
 }
 
 }  // namespace styleirl::render

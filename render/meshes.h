@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include <Eigen/Core>
+
 namespace styleirl::render {
 
 // Unit sphere at the origin: `rings` bands of latitude, `segments` of longitude.
@@ -14,6 +16,14 @@ std::vector<float> cylinder_mesh(int segments);
 std::vector<float> cube_mesh();
 // The square [-1, 1]^2 in the plane y = 0, facing +Y.
 std::vector<float> ground_mesh();
+
+// Flat triangles on the plane y = height, normals +Y, appended to out: a ribbon of `width`
+// through the points (x, z) (mitred joints; consecutive equal points are skipped), and a
+// rectangle.
+void append_ribbon(const std::vector<Eigen::Vector2f>& points, float width, float height,
+                   std::vector<float>& out);
+void append_rectangle(const Eigen::Vector2f& min, const Eigen::Vector2f& max, float height,
+                      std::vector<float>& out);
 
 // Line segments of a grid as (position, normal) vertices, two per segment, normals +Y.
 // major selects the major lines (every major_every cells) or the minor ones.

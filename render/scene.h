@@ -44,10 +44,26 @@ struct Box {
   int item = 0;
 };
 
+// A path on the floor (an example's or the controller's root path), drawn as a flat ribbon of
+// `width` metres through the points (x, z).
+struct FloorPath {
+  std::vector<Eigen::Vector2f> points;
+  Rgb color;
+  float width = 0.05f;
+};
+
+// A flat coloured rectangle on the floor from (min_x, min_z) to (max_x, max_z): a heat map's cell.
+struct FloorTile {
+  Eigen::Vector2f min = Eigen::Vector2f::Zero(), max = Eigen::Vector2f::Zero();
+  Rgb color;
+};
+
 struct Scene {
   Grid grid;
   std::vector<Limb> limbs;
   std::vector<Box> boxes;
+  std::vector<FloorTile> tiles;  // under the paths and shadows
+  std::vector<FloorPath> paths;
   bool shadows = true;
   Rgb background{0.80f, 0.83f, 0.87f};
   Rgb ground{0.90f, 0.90f, 0.88f};

@@ -1,6 +1,9 @@
 #include "render/scene_builder.h"
 
 #include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
 #include <string>
 
 #include "core/motion/base/joint_roles.h"
@@ -92,6 +95,46 @@ Status SceneBuilder::add_goal(const Eigen::Vector2f& min, const Eigen::Vector2f&
   }
   const Eigen::Vector3f lo(min.x(), 0.0f, min.y()), hi(max.x(), 0.02f, max.y());
   scene_.boxes.push_back(Box{lo, hi, kGoalColor, BoxKind::goal, item});
+  return {};
+}
+
+Status SceneBuilder::add_path(std::span<const Eigen::Vector2f> points, const Rgb& color,
+                              float width) {
+  if (points.size() < 2) return Error{"path: at least two points are needed"};
+  if (!(width > 0) || !std::isfinite(width)) return Error{"path: the width must be above 0"};
+  for (const Eigen::Vector2f& p : points) {
+    if (!p.allFinite()) return Error{"path: a point is not finite"};
+  }
+  scene_.paths.push_back(FloorPath{{points.begin(), points.end()}, color, width});
+  return {};
+}
+
+Status SceneBuilder::add_heat_map(std::span<const float> values, int nx, int nz, float cell,
+                                  const Eigen::Vector2f& origin) {
+  if (nx <= 0 || nz <= 0 || values.size() != static_cast<size_t>(nx) * static_cast<size_t>(nz)) {
+    return Error{"heat map: " + std::to_string(values.size()) + " values for " +
+                 std::to_string(nx) + " x " + std::to_string(nz) + " cells"};
+  }
+  if (!(cell > 0) || !std::isfinite(cell) || !origin.allFinite()) {
+    return Error{"heat map: the cell size must be above 0 and the origin finite"};
+  }
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  for (float v : values) {
+    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  constexpr int kLevels = static_cast<int>(std::size(kHeatColors));
+  for (int z = 0; z < nz; ++z) {
+    for (int x = 0; x < nx; ++x) {
+      const float v = values[static_cast<size_t>(z) * nx + x];
+      if (!std::isfinite(v)) continue;
+      const float t = hi > lo ? (v - lo) / (hi - lo) : 1.0f;
+      const int level =
+          std::clamp(static_cast<int>(t * static_cast<float>(kLevels)), 0, kLevels - 1);
+      const Eigen::Vector2f a =
+          origin + Eigen::Vector2f(static_cast<float>(x) * cell, static_cast<float>(z) * cell);
+      scene_.tiles.push_back(FloorTile{a, a + Eigen::Vector2f(cell, cell), kHeatColors[level]});
+    }
+  }
   return {};
 }
 

@@ -30,6 +30,14 @@ class SceneBuilder {
   // A goal region on the ground, from (min_x, min_z) to (max_x, max_z).
   Status add_goal(const Eigen::Vector2f& min, const Eigen::Vector2f& max, int item);
 
+  // A root path on the floor: at least two points, all finite, width above 0.
+  Status add_path(std::span<const Eigen::Vector2f> points, const Rgb& color, float width);
+  // A heat map over a grid of nx x nz cells of `cell` metres from origin (x, z): values[z * nx
+  // + x], NaN or -inf where there is none. Coloured from low to high along kHeatColors (the
+  // range is the finite values' min to max); fails on sizes that do not match or cell <= 0.
+  Status add_heat_map(std::span<const float> values, int nx, int nz, float cell,
+                      const Eigen::Vector2f& origin);
+
   const Scene& scene() const { return scene_; }
   Scene take() { return std::move(scene_); }
 
@@ -43,5 +51,13 @@ inline constexpr Rgb kRightColor{0.90f, 0.62f, 0.00f};
 inline constexpr Rgb kTrunkColor{0.55f, 0.55f, 0.58f};
 inline constexpr Rgb kObstacleColor{0.60f, 0.42f, 0.36f};
 inline constexpr Rgb kGoalColor{0.00f, 0.62f, 0.45f};
+// The overlays: the controller's path reddish purple, the examples' sky blue (Okabe-Ito), and
+// the heat map along a viridis-like ramp (dark blue-purple to yellow), all told apart by
+// lightness as well as hue.
+inline constexpr Rgb kControllerPathColor{0.80f, 0.47f, 0.65f};
+inline constexpr Rgb kExamplePathColor{0.34f, 0.71f, 0.91f};
+inline constexpr Rgb kHeatColors[] = {
+    {0.27f, 0.00f, 0.33f}, {0.28f, 0.19f, 0.50f}, {0.21f, 0.36f, 0.55f}, {0.15f, 0.50f, 0.56f},
+    {0.12f, 0.63f, 0.53f}, {0.29f, 0.76f, 0.43f}, {0.63f, 0.85f, 0.22f}, {0.99f, 0.91f, 0.15f}};
 
 }  // namespace styleirl::render

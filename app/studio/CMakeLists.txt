@@ -22,6 +22,7 @@ add_library(styleirl_studio_lib STATIC
   playback_clock.cpp
   preview_controller.cpp
   preview_dock.cpp
+  preview_overlays.cpp
   project_data.cpp
   project_document.cpp
   project_file.cpp

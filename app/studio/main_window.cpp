@@ -38,6 +38,7 @@ MainWindow::MainWindow(QWidget* parent)
   setDockNestingEnabled(true);
   create_actions();
   create_docks();
+  create_preview();
   create_menus();
   status_label_ = new QLabel(this);
   busy_ = new QProgressBar(this);
@@ -50,7 +51,6 @@ MainWindow::MainWindow(QWidget* parent)
 
   connect(motion_, &MotionController::warning, log_, &StudioLog::warning);
   connect(motion_, &MotionController::busy_changed, this, &MainWindow::update_busy);
-  create_preview();
   connect(motion_, &MotionController::library_changed, clips_dock_, &ClipBrowserDock::set_motion);
   connect(motion_, &MotionController::library_changed, this, [this](const LoadedMotionPtr& m) {
     playback_->set_library_names(m ? m->clip_names : QStringList());

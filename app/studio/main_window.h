@@ -17,6 +17,7 @@
 #include "app/studio/project_document.h"
 
 class QLabel;
+class QMenu;
 
 class QProgressBar;
 
@@ -81,6 +82,7 @@ class MainWindow : public QMainWindow {
   void create_docks();
   // The scenario preview's controller and dock, and their connections (main_window_preview.cpp).
   void create_preview();
+  void add_overlay_actions(QMenu* view);
   void update_busy();
   void set_document(std::unique_ptr<ProjectDocument> doc);
   void update_title();

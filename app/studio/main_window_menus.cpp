@@ -14,6 +14,7 @@
 #include "app/studio/main_window_actions.h"
 #include "app/studio/playback.h"
 #include "app/studio/playback_bar.h"
+#include "app/studio/preview_dock.h"
 #include "app/studio/styles_dock.h"
 #include "app/studio/undo_dock.h"
 #include "app/studio/viewport_widget.h"
@@ -94,14 +95,16 @@ void MainWindow::create_menus() {
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   edit->addActions({a.undo, a.redo});
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  for (QDockWidget* d :
-       std::initializer_list<QDockWidget*>{environments_dock_, examples_dock_, styles_dock_,
-                                           inspector_dock_, clips_dock_, undo_dock_, log_dock_}) {
+  for (QDockWidget* d : std::initializer_list<QDockWidget*>{
+           environments_dock_, examples_dock_, styles_dock_, inspector_dock_, preview_dock_,
+           clips_dock_, undo_dock_, log_dock_}) {
     view->addAction(d->toggleViewAction());
   }
   view->addAction(playback_bar_->toggleViewAction());
   view->addSeparator();
-  view->addActions({a.follow, a.show_state, a.reset_layout});
+  view->addActions({a.follow, a.show_state});
+  add_overlay_actions(view);
+  view->addAction(a.reset_layout);
   QMenu* play = menuBar()->addMenu(tr("&Playback"));
   play->addActions({a.play, a.step, a.to_start});
   QMenu* help = menuBar()->addMenu(tr("&Help"));

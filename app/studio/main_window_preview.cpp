@@ -1,7 +1,10 @@
 // MainWindow's scenario preview: the PreviewController (its worker builds, solves and bakes),
 // the Preview dock, and what their results do to the playback, the log and the busy indicator.
 
+#include <QAction>
+#include <QMenu>
 #include <QProgressBar>
+#include <QSettings>
 
 #include "app/studio/clip_browser_dock.h"
 #include "app/studio/main_window.h"
@@ -26,6 +29,7 @@ void MainWindow::create_preview() {
   connect(preview_, &PreviewController::path_ready, playback_, &Playback::set_path);
   connect(preview_, &PreviewController::path_ready, playback_, &Playback::play);
   connect(preview_, &PreviewController::previewed, this, [this](const PreviewResultPtr& r) {
+    viewport_->set_preview(r);
     for (const QString& p : r->example_problems) log_->warning(p);
   });
   connect(preview_dock_, &PreviewDock::problem, log_, &StudioLog::error);
@@ -34,6 +38,36 @@ void MainWindow::create_preview() {
   connect(playback_, &Playback::playing_changed, preview_, [this](bool playing) {
     preview_->set_solver_threads(playing ? preview_solver_threads() : 0);
   });
+}
+
+void MainWindow::add_overlay_actions(QMenu* view) {
+  // Each overlay is a checkable action, kept as a preference.
+  struct Toggle {
+    const char* key;
+    QString text;
+    bool OverlayToggles::*flag;
+  };
+  const Toggle toggles[] = {
+      {"example_paths", tr("&Example Paths"), &OverlayToggles::example_paths},
+      {"controller_path", tr("&Controller Path"), &OverlayToggles::controller_path},
+      {"value_map", tr("&Value Heat Map"), &OverlayToggles::value_map}};
+  OverlayToggles now = viewport_->overlays();
+  for (const Toggle& t : toggles) {
+    const QString key = QStringLiteral("view/overlay_%1").arg(QLatin1String(t.key));
+    now.*t.flag = QSettings().value(key, now.*t.flag).toBool();
+    QAction* action = view->addAction(t.text);
+    action->setObjectName(QStringLiteral("Overlay_%1").arg(QLatin1String(t.key)));
+    action->setCheckable(true);
+    action->setChecked(now.*t.flag);
+    auto flag = t.flag;
+    connect(action, &QAction::toggled, this, [this, key, flag](bool on) {
+      OverlayToggles o = viewport_->overlays();
+      o.*flag = on;
+      viewport_->set_overlays(o);
+      QSettings().setValue(key, on);
+    });
+  }
+  viewport_->set_overlays(now);
 }
 
 void MainWindow::update_busy() { busy_->setVisible(motion_->busy() || preview_->busy()); }

@@ -89,6 +89,13 @@ Status roll_out(const PreviewRequest& r, const ScenarioMdp& mdp, const Solution&
     out.steps.push_back(PreviewStep{c >= 0 ? q(mdp.clip(c).name) : QString(),
                                     mdp.decode(step.state), out.controller_path[k]});
   }
+  std::vector<Eigen::Quaterniond> rotations(static_cast<size_t>(path->num_joints()));
+  Eigen::Vector3d root;
+  for (double t = 0;; t += 0.1) {
+    path->pose(std::min(t, path->seconds()), rotations, root);
+    out.root_path.emplace_back(static_cast<float>(root.x()), static_cast<float>(root.z()));
+    if (t >= path->seconds()) break;
+  }
   out.path = std::make_shared<const ClipPath>(std::move(*path));
   return {};
 }

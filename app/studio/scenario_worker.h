@@ -16,6 +16,7 @@
 #include <memory>
 #include <vector>
 
+#include <Eigen/Core>
 #include <QMetaType>
 #include <QObject>
 #include <QString>
@@ -69,7 +70,8 @@ struct PreviewResult {
   QVector<int> clips;  // library clip per path clip
   std::vector<PreviewStep> steps;
   Trajectory trajectory;
-  std::vector<WorldPose> controller_path;
+  std::vector<WorldPose> controller_path;             // per clip boundary
+  std::vector<Eigen::Vector2f> root_path;             // the take's root (x, z) at 10 Hz
   std::vector<std::vector<WorldPose>> example_paths;  // one per request example that replays
   QStringList example_problems;                       // the others, one line each
   std::vector<double> weights;                        // in the MDP's feature order

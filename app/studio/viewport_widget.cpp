@@ -67,6 +67,9 @@ render::Scene ViewportWidget::build_scene() const {
                  std::round(camera_.target.z() / major) * major};
   builder.set_grid(grid).set_shadows(shadows_);
   add_shapes(shapes_, builder);
+  if (preview_ && playback_->path() == preview_->path) {
+    add_preview_overlays(*preview_, overlays_, builder);
+  }
   if (const ClipPathPtr& path = playback_->path()) {
     const std::vector<Eigen::Vector3d> positions = playback_->world_positions();
     (void)builder.add_character(path->motion().skeleton, positions);
@@ -121,13 +124,26 @@ void ViewportWidget::update_state_label() {
           .arg(root.x(), 0, 'f', 2)
           .arg(root.z(), 0, 'f', 2)
           .arg(static_cast<int>(std::floor(root.x() / grid_cell_)))
-          .arg(static_cast<int>(std::floor(root.z() / grid_cell_))));
+          .arg(static_cast<int>(std::floor(root.z() / grid_cell_))) +
+      (preview_ && path == preview_->path ? QStringLiteral("\n") + preview_state_text(*preview_, k)
+                                          : QString()));
   state_label_->adjustSize();
 }
 
 void ViewportWidget::set_show_state(bool on) {
   show_state_ = on;
   update_state_label();
+}
+
+void ViewportWidget::set_preview(const PreviewResultPtr& preview) {
+  preview_ = preview;
+  update_state_label();
+  update();
+}
+
+void ViewportWidget::set_overlays(const OverlayToggles& toggles) {
+  overlays_ = toggles;
+  update();
 }
 
 void ViewportWidget::set_continuous(bool on) {

@@ -14,6 +14,7 @@
 class QLabel;
 
 #include "app/studio/environment_shapes.h"
+#include "app/studio/preview_overlays.h"
 #include "render/camera.h"
 #include "render/gl_renderer.h"
 #include "render/scene.h"
@@ -47,6 +48,12 @@ class ViewportWidget : public QOpenGLWidget {
   void set_follow(bool on);
   // The state overlay: the clip playing, the time, the character's position and cell.
   void set_show_state(bool on);
+  // The preview whose paths, values and state the overlays show while its take plays.
+  void set_preview(const styleirl::studio::PreviewResultPtr& preview);
+  void set_overlays(const styleirl::studio::OverlayToggles& toggles);
+
+ public:
+  const OverlayToggles& overlays() const { return overlays_; }
 
  signals:
   void follow_changed(bool on);
@@ -72,6 +79,8 @@ class ViewportWidget : public QOpenGLWidget {
   render::GlRenderer renderer_;
   render::OrbitCamera camera_;
   EnvironmentShapes shapes_;
+  PreviewResultPtr preview_;
+  OverlayToggles overlays_;
   double grid_cell_ = 0.5;
   bool shadows_ = true, follow_ = true, show_state_ = false, continuous_ = false, snap_ = true;
   QPointF press_pos_, last_pos_;
