@@ -3,6 +3,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <iterator>
+#include <limits>
 #include <vector>
 
 #include "core/motion/base/forward_kinematics.h"
@@ -134,4 +137,58 @@ TEST_CASE("grid lines: minor and major lines split the grid") {
   const size_t major = grid_lines(g, true).size() / 24, minor = grid_lines(g, false).size() / 24;
   CHECK(major == 5);  // -8, -4, 0, 4, 8
   CHECK(major + minor == 17);
+}
+
+TEST_CASE("SceneBuilder adds floor paths and refuses bad ones", "[render]") {
+  using styleirl::render::SceneBuilder;
+  SceneBuilder b;
+  const std::vector<Eigen::Vector2f> path = {{0, 0}, {1, 0}, {1, 1}};
+  REQUIRE(b.add_path(path, styleirl::render::kControllerPathColor, 0.1f));
+  REQUIRE(b.scene().paths.size() == 1);
+  CHECK(b.scene().paths[0].points.size() == 3);
+  const std::vector<Eigen::Vector2f> one = {{0, 0}};
+  CHECK_THAT(b.add_path(one, {}, 0.1f).error(), Catch::Contains("two points"));
+  CHECK_THAT(b.add_path(path, {}, 0.0f).error(), Catch::Contains("width"));
+  const std::vector<Eigen::Vector2f> nan = {{0, 0}, {std::nanf(""), 1}};
+  CHECK_THAT(b.add_path(nan, {}, 0.1f).error(), Catch::Contains("not finite"));
+  CHECK(b.scene().paths.size() == 1);
+}
+
+TEST_CASE("SceneBuilder colours a heat map from low to high and skips cells without a value",
+          "[render]") {
+  using namespace styleirl::render;
+  SceneBuilder b;
+  const float inf = std::numeric_limits<float>::infinity();
+  const std::vector<float> values = {0.0f, 1.0f, -inf, 10.0f, 5.0f, std::nanf("")};
+  REQUIRE(b.add_heat_map(values, 3, 2, 0.5f, Eigen::Vector2f(1, 2)));
+  const std::vector<FloorTile>& t = b.scene().tiles;
+  REQUIRE(t.size() == 4);
+  auto same = [](const Rgb& a, const Rgb& c) { return a.r == c.r && a.g == c.g && a.b == c.b; };
+  CHECK(same(t[0].color, kHeatColors[0]));                           // the lowest
+  CHECK(same(t[2].color, kHeatColors[std::size(kHeatColors) - 1]));  // the highest
+  CHECK(t[2].min.isApprox(Eigen::Vector2f(1.0f, 2.5f)));             // cell (0, 1)
+  CHECK(t[2].max.isApprox(Eigen::Vector2f(1.5f, 3.0f)));
+  CHECK_THAT(b.add_heat_map(values, 2, 2, 0.5f, {}).error(), Catch::Contains("6 values for 2 x 2"));
+  CHECK_FALSE(b.add_heat_map(values, 3, 2, 0.0f, {}));
+}
+
+TEST_CASE("A floor ribbon covers its path at its width", "[render]") {
+  using namespace styleirl::render;
+  std::vector<float> v;
+  append_ribbon({{0, 0}, {1, 0}, {1, 0}, {1, 1}}, 0.2f, 0.01f, v);
+  REQUIRE(v.size() == 2u * 6u * 6u);  // two segments (the repeated point skipped), two triangles
+  for (size_t i = 0; i < v.size(); i += 6) {
+    CHECK(v[i + 1] == 0.01f);
+    CHECK(v[i + 4] == 1.0f);  // normal +Y
+    // Every corner lies within the mitre's reach of the path's box.
+    CHECK(v[i] >= -0.15f);
+    CHECK(v[i] <= 1.15f);
+    CHECK(v[i + 2] >= -0.15f);
+    CHECK(v[i + 2] <= 1.15f);
+  }
+  // The first corners are 0.1 m to either side of the start.
+  CHECK(std::abs(std::abs(v[2]) - 0.1f) < 1e-5f);
+  v.clear();
+  append_ribbon({{0, 0}}, 0.2f, 0, v);
+  CHECK(v.empty());
 }
