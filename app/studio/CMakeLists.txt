@@ -1,7 +1,10 @@
 # styleirl_studio_lib: the studio's window, docks, document, undo commands and workers, a
 # library so the tests can drive it; styleirl-studio is main.cpp on top of it.
 add_library(styleirl_studio_lib STATIC
+  add_item.cpp
   automation.cpp
+  blend_dock.cpp
+  change_blend.cpp
   change_settings.cpp
   clip_browser_dock.cpp
   demo_project.cpp

@@ -126,8 +126,7 @@ void MainWindow::set_document(std::unique_ptr<ProjectDocument> doc) {
   environments_dock_->show_items(d->data().environments);
   examples_dock_->show_items(d->data().examples);
   styles_dock_->show_items(d->data().styles);
-  preview_dock_->set_document(d);
-  motion_->set_wander_enabled(d->data().styles.isEmpty());
+  bind_preview(d);
   actions_->bind_undo(d->undo_stack());
   connect(d, &ProjectDocument::modified_changed, this, &MainWindow::update_title);
   connect(d, &ProjectDocument::file_path_changed, this, &MainWindow::update_title);

@@ -30,6 +30,7 @@ class InspectorDock;
 class LogDock;
 class MotionController;
 class Playback;
+class BlendDock;
 class PreviewController;
 class PreviewDock;
 class PlaybackBar;
@@ -65,6 +66,7 @@ class MainWindow : public QMainWindow {
   MotionController* motion() const { return motion_; }
   PreviewController* preview() const { return preview_; }
   PreviewDock* preview_dock() const { return preview_dock_; }
+  BlendDock* blend_dock() const { return blend_dock_; }
   StudioLog* log() const { return log_; }
   ClipBrowserDock* clip_browser() const { return clips_dock_; }
   QString last_error() const { return last_error_; }
@@ -83,6 +85,7 @@ class MainWindow : public QMainWindow {
   // The scenario preview's controller and dock, and their connections (main_window_preview.cpp).
   void create_preview();
   void add_overlay_actions(QMenu* view);
+  void bind_preview(ProjectDocument* doc);
   void update_busy();
   void set_document(std::unique_ptr<ProjectDocument> doc);
   void update_title();
@@ -103,6 +106,7 @@ class MainWindow : public QMainWindow {
   MotionController* motion_;
   PreviewController* preview_ = nullptr;
   PreviewDock* preview_dock_ = nullptr;
+  BlendDock* blend_dock_ = nullptr;
   ViewportWidget* viewport_;
   PlaybackBar* playback_bar_ = nullptr;
   EnvironmentsDock* environments_dock_ = nullptr;

@@ -4,6 +4,7 @@
 #include <QMenuBar>
 #include <QSettings>
 
+#include "app/studio/blend_dock.h"
 #include "app/studio/clip_browser_dock.h"
 #include "app/studio/environments_dock.h"
 #include "app/studio/examples_dock.h"

@@ -6,6 +6,7 @@
 #include <QProgressBar>
 #include <QSettings>
 
+#include "app/studio/blend_dock.h"
 #include "app/studio/clip_browser_dock.h"
 #include "app/studio/main_window.h"
 #include "app/studio/motion_controller.h"
@@ -13,6 +14,7 @@
 #include "app/studio/preview_controller.h"
 #include "app/studio/preview_dock.h"
 #include "app/studio/studio_log.h"
+#include "app/studio/styles_dock.h"
 #include "app/studio/viewport_widget.h"
 
 namespace styleirl::studio {
@@ -33,6 +35,11 @@ void MainWindow::create_preview() {
     for (const QString& p : r->example_problems) log_->warning(p);
   });
   connect(preview_dock_, &PreviewDock::problem, log_, &StudioLog::error);
+  blend_dock_ = new BlendDock(preview_, this);
+  tabifyDockWidget(preview_dock_, blend_dock_);
+  preview_dock_->raise();
+  connect(blend_dock_, &BlendDock::blend_changed, preview_dock_, &PreviewDock::set_blend);
+  connect(blend_dock_, &BlendDock::problem, log_, &StudioLog::error);
   // While a take plays the solver leaves the renderer a core; with nothing playing it takes all.
   preview_->set_solver_threads(0);
   connect(playback_, &Playback::playing_changed, preview_, [this](bool playing) {
@@ -68,6 +75,18 @@ void MainWindow::add_overlay_actions(QMenu* view) {
     });
   }
   viewport_->set_overlays(now);
+}
+
+void MainWindow::bind_preview(ProjectDocument* doc) {
+  preview_dock_->set_document(doc);
+  blend_dock_->set_document(doc);
+  motion_->set_wander_enabled(doc->data().styles.isEmpty());
+  connect(doc, &ProjectDocument::items_changed, this, [this, doc](Section s) {
+    if (s == Section::styles) {
+      styles_dock_->show_items(doc->data().styles);
+      preview_dock_->refresh_styles();
+    }
+  });
 }
 
 void MainWindow::update_busy() { busy_->setVisible(motion_->busy() || preview_->busy()); }

@@ -6,6 +6,19 @@
 
 namespace styleirl::studio {
 
+QString blend_label(const BlendChoice& blend) {
+  double sum = 0;
+  for (double c : blend.coefficients) sum += c;
+  QStringList parts;
+  for (qsizetype i = 0; i < blend.styles.size(); ++i) {
+    parts << QStringLiteral("%1 %2%")
+                 .arg(blend.styles[i])
+                 .arg(sum > 0 ? 100.0 * blend.coefficients[static_cast<size_t>(i)] / sum : 0.0, 0,
+                      'f', 0);
+  }
+  return PreviewDock::tr("blend of %1").arg(parts.join(QStringLiteral(", ")));
+}
+
 PreviewDock::PreviewDock(PreviewController* controller, QWidget* parent)
     : QDockWidget(tr("Preview"), parent), controller_(controller) {
   setObjectName(QStringLiteral("PreviewDock"));
@@ -93,6 +106,13 @@ void PreviewDock::set_environment(int row) {
   request();
 }
 
+void PreviewDock::refresh_styles() {
+  const QString current = style_name();
+  fill_styles();
+  const QSignalBlocker block(style_);
+  style_->setCurrentIndex(std::max(0, style_->findData(current)));
+}
+
 bool PreviewDock::select_style(const QString& name) {
   const int i = style_->findData(name);
   if (i < 0) return false;
@@ -119,6 +139,7 @@ QString PreviewDock::status_text() const { return status_->text(); }
 bool PreviewDock::make_spec(PreviewSpec& spec, QString* problem) const {
   if (!doc_ || environment_ < 0 || style_->currentIndex() < 0) return false;
   const ProjectData& d = doc_->data();
+  if (blend_) return make_blend_spec(*blend_, spec, problem);
   const ProjectItem* style_item = nullptr;
   for (const ProjectItem& s : d.styles) {
     if (s.name == style_name()) style_item = &s;
@@ -145,14 +166,41 @@ bool PreviewDock::make_spec(PreviewSpec& spec, QString* problem) const {
   return true;
 }
 
-void PreviewDock::request() {
+void PreviewDock::set_blend(const std::optional<BlendChoice>& blend, bool queue) {
+  blend_ = blend;
+  request(queue ? PreviewController::Mode::queue : PreviewController::Mode::supersede);
+}
+
+bool PreviewDock::make_blend_spec(const BlendChoice& blend, PreviewSpec& spec,
+                                  QString* problem) const {
+  const ProjectData& d = doc_->data();
+  for (const QString& name : blend.styles) {
+    for (const ProjectItem& s : d.styles) {
+      if (s.name != name) continue;
+      Result<StyleEntry> style = style_of(s);
+      if (!style) {
+        *problem = QString::fromStdString(style.error());
+        return false;
+      }
+      spec.styles.push_back(*style);
+    }
+  }
+  if (spec.styles.size() != static_cast<size_t>(blend.styles.size())) return false;
+  spec.environment = d.environments[environment_];
+  spec.coefficients = blend.coefficients;
+  spec.start = start();
+  spec.label = tr("%1 in %2").arg(blend_label(blend), spec.environment.name);
+  return true;
+}
+
+void PreviewDock::request(PreviewController::Mode mode) {
   PreviewSpec spec;
   QString why;
   if (!make_spec(spec, &why)) {
     if (!why.isEmpty()) show_failure(why);
     return;
   }
-  controller_->request(spec);
+  controller_->request(spec, mode);
 }
 
 void PreviewDock::show_result(const PreviewResultPtr& r) {

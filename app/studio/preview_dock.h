@@ -6,6 +6,8 @@
 // PreviewController; the dock shows what the last preview cost (build, solve, bake) and how
 // many of the style's examples in this environment still replay.
 
+#include <optional>
+
 #include <QDockWidget>
 #include <QPointer>
 
@@ -16,6 +18,15 @@ class QComboBox;
 class QLabel;
 
 namespace styleirl::studio {
+
+// What the preview blends: styles by name and their coefficients (not yet normalised).
+struct BlendChoice {
+  QStringList styles;
+  std::vector<double> coefficients;
+};
+
+// "blend of normal 30%, playful 70%": the shares normalised to sum 1.
+QString blend_label(const BlendChoice& blend);
 
 class PreviewDock : public QDockWidget {
   Q_OBJECT
@@ -29,6 +40,11 @@ class PreviewDock : public QDockWidget {
   // Previews the style of that name; false when the project has none.
   bool select_style(const QString& name);
   bool select_start(int start);
+  // The project's styles changed (one added or removed): the list again, the choice kept.
+  void refresh_styles();
+  // Previews this blend instead of the chosen style (nullopt: the style again); queue: a slider
+  // moving (PreviewController::Mode::queue).
+  void set_blend(const std::optional<styleirl::studio::BlendChoice>& blend, bool queue);
 
   QString environment_name() const;
   QString style_name() const;
@@ -44,7 +60,8 @@ class PreviewDock : public QDockWidget {
   void problem(const QString& message);
 
  private:
-  void request();
+  void request(PreviewController::Mode mode = PreviewController::Mode::supersede);
+  bool make_blend_spec(const BlendChoice& blend, PreviewSpec& spec, QString* problem) const;
   void show_result(const PreviewResultPtr& r);
   void show_failure(const QString& message);
   void fill_styles();
@@ -56,6 +73,9 @@ class PreviewDock : public QDockWidget {
   QComboBox* start_ = nullptr;
   QLabel* status_ = nullptr;
   bool updating_ = false;
+  std::optional<BlendChoice> blend_;
 };
 
 }  // namespace styleirl::studio
+
+Q_DECLARE_METATYPE(std::optional<styleirl::studio::BlendChoice>)

@@ -1,5 +1,7 @@
 #include "app/studio/project_document.h"
 
+#include <algorithm>
+
 #include <QFileInfo>
 
 #include "app/studio/project_file.h"
@@ -89,6 +91,27 @@ void ProjectDocument::apply_settings(const ProjectSettings& settings) {
   if (settings == data_.settings) return;
   data_.settings = settings;
   emit settings_changed(settings);
+}
+
+namespace {
+QVector<ProjectItem>& section_of(ProjectData& d, Section s) {
+  return s == Section::environments ? d.environments
+         : s == Section::examples   ? d.examples
+                                    : d.styles;
+}
+}  // namespace
+
+void ProjectDocument::insert_item(Section section, int row, const ProjectItem& item) {
+  QVector<ProjectItem>& items = section_of(data_, section);
+  items.insert(std::clamp<qsizetype>(row, 0, items.size()), item);
+  emit items_changed(section);
+}
+
+void ProjectDocument::remove_item(Section section, int row) {
+  QVector<ProjectItem>& items = section_of(data_, section);
+  if (row < 0 || row >= items.size()) return;
+  items.removeAt(row);
+  emit items_changed(section);
 }
 
 }  // namespace styleirl::studio

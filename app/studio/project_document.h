@@ -43,9 +43,12 @@ class ProjectDocument : public QObject {
 
   // Used by the undo commands only.
   void apply_settings(const ProjectSettings& settings);
+  void insert_item(Section section, int row, const ProjectItem& item);
+  void remove_item(Section section, int row);
 
  signals:
   void settings_changed(const ProjectSettings& settings);
+  void items_changed(styleirl::studio::Section section);
   void modified_changed(bool modified);
   void file_path_changed(const QString& path);
 

@@ -4,13 +4,17 @@
 // environment no example came from preview too; a style whose features do not fit gives one
 // message and keeps the window as it was.
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QProgressBar>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QStatusBar>
 #include <QTest>
 #include <QThread>
+#include <QUndoStack>
 
+#include "app/studio/blend_dock.h"
 #include "app/studio/main_window.h"
 #include "app/studio/playback.h"
 #include "app/studio/preview_controller.h"
@@ -134,6 +138,61 @@ class StudioPreviewTest : public QObject {
     QVERIFY(w.statusBar()->currentMessage().contains(QStringLiteral("style 'walk'")));
     QCOMPARE(w.preview()->current(), shown);  // the last preview still plays
     QCOMPARE(w.playback()->path(), shown->path);
+  }
+
+  void blendSliderChangesThePolicy() {
+    window_ = demo_window();
+    QVERIFY(window_);
+    MainWindow& w = *window_;
+    QTRY_VERIFY_WITH_TIMEOUT(settled(w), 90000);
+    const uint64_t normal = w.preview()->current()->policy_hash;
+    BlendDock& b = *w.blend_dock();
+    QUndoStack& undo = *w.document()->undo_stack();
+    b.chooser(QStringLiteral("normal"))->click();
+    b.chooser(QStringLiteral("playful"))->click();
+    b.slider(QStringLiteral("normal"))->setValue(50);  // as the keyboard would
+    b.on_box()->click();
+    QCOMPARE(undo.count(), 4);
+    // Normal alone (playful's share 0): the same policy as the normal style's.
+    QTRY_VERIFY_WITH_TIMEOUT(settled(w) && w.preview()->current()->label.startsWith(
+                                               QStringLiteral("blend of normal 100%, playful 0%")),
+                             90000);
+    QCOMPARE(w.preview()->current()->policy_hash, normal);
+    // A drag of playful's slider: live, only the latest value queued behind the running solve,
+    // and one undo step.
+    const int sent = w.preview()->requests_sent();
+    QSlider* playful = b.slider(QStringLiteral("playful"));
+    playful->setSliderDown(true);
+    for (int v : {10, 30, 50}) playful->setValue(v);
+    playful->setSliderDown(false);
+    QCOMPARE(undo.count(), 5);
+    QTRY_VERIFY_WITH_TIMEOUT(settled(w) && w.preview()->current()->label.startsWith(
+                                               QStringLiteral("blend of normal 50%, playful 50%")),
+                             90000);
+    QCOMPARE(w.preview()->requests_sent(), sent + 2);  // 10 at once, then 50; never 30
+    const uint64_t blended = w.preview()->current()->policy_hash;
+    QVERIFY(blended != normal);
+    QCOMPARE(w.playback()->path(), w.preview()->current()->path);
+    // Undo puts the slider back and the policy with it; redo brings the blend again.
+    undo.undo();
+    QCOMPARE(playful->value(), 0);
+    QTRY_VERIFY_WITH_TIMEOUT(settled(w) && w.preview()->current()->policy_hash == normal, 90000);
+    undo.redo();
+    QCOMPARE(playful->value(), 50);
+    QTRY_VERIFY_WITH_TIMEOUT(settled(w) && w.preview()->current()->policy_hash == blended, 90000);
+    // Saved as a style: a new entry with the blend's weights, one undo step.
+    QString error;
+    QVERIFY2(b.save_as_style(QStringLiteral("careful play"), &error), qPrintable(error));
+    QCOMPARE(w.document()->data().styles.size(), 7);
+    const ProjectItem& saved = w.document()->data().styles.back();
+    QCOMPARE(saved.name, QStringLiteral("careful play"));
+    styleirl::Result<StyleEntry> style = style_of(saved);
+    QVERIFY(style);
+    QCOMPARE(style->weights, w.preview()->current()->weights);
+    QVERIFY(w.preview_dock()->style_box()->findData(QStringLiteral("careful play")) >= 0);
+    QVERIFY(b.chooser(QStringLiteral("careful play")));
+    undo.undo();
+    QCOMPARE(w.document()->data().styles.size(), 6);
   }
 };
 

@@ -1,0 +1,29 @@
+#pragma once
+// AddItem: the undo command that adds an entry to a section of the project (a blend saved as a
+// new style); undo removes it again.
+
+#include <QUndoCommand>
+
+#include "app/studio/project_data.h"
+
+namespace styleirl::studio {
+
+class ProjectDocument;
+
+class AddItem : public QUndoCommand {
+ public:
+  AddItem(ProjectDocument* doc, Section section, const ProjectItem& item, const QString& text);
+  void undo() override;
+  void redo() override;
+
+ private:
+  ProjectDocument* doc_;
+  Section section_;
+  ProjectItem item_;
+  int row_;
+};
+
+// A name not yet used in the section: base, else "base 2", "base 3", ...
+QString unused_name(const QVector<ProjectItem>& items, const QString& base);
+
+}  // namespace styleirl::studio
