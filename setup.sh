@@ -69,8 +69,8 @@ case "${1:-}" in
       shot="$PWD/build/demo-screenshot.png"
       say "no display (DISPLAY is not set): running the studio on a virtual display (Xvfb)"
       xvfb-run -a -s "-screen 0 1600x1000x24" ./build/bin/styleirl-studio \
-        assets/projects/demo.styleirl --screenshot "$shot" --at 3 >/dev/null
-      say "the studio's window, 3 s into the demo: $shot"
+        assets/projects/demo.styleirl --screenshot "$shot" --at 5 >/dev/null
+      say "the studio's window, 5 s into the demo's preview (the normal style in map_crates): $shot"
     fi
     say "running: build/bin/styleirl demo"
     ./build/bin/styleirl demo

@@ -274,7 +274,9 @@ void GlRenderer::draw(const Scene& scene, const OrbitCamera& camera, int width, 
   d.ground_and_grid(this, scene);
   // Translucent layers on the ground: shadows, then goal regions; they write no depth.
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // The framebuffer's alpha stays 1: QOpenGLWidget composes it as premultiplied, and a
+  // translucent one would turn the blended colours into saturated garbage.
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   glDepthMask(GL_FALSE);
   d.floor_overlays(this, scene);
   if (scene.shadows) d.shadows(this, scene);

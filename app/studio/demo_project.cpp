@@ -107,7 +107,6 @@ DemoProject make_demo_project(const QString& assets_dir) {
   ProjectData& d = out.data;
   d = new_project(QDir(assets_dir).filePath(QStringLiteral("motions")));
   d.name = QStringLiteral("Demo");
-  d.settings.grid_cell_m = 0.4;
   d.settings.wander_seed = 7;
   d.settings.wander_clips = 40;
   if (!add_environments(assets_dir, d, &out.error)) return out;

@@ -8,6 +8,7 @@
 
 #include "app/studio/blend_dock.h"
 #include "app/studio/clip_browser_dock.h"
+#include "app/studio/environments_dock.h"
 #include "app/studio/main_window.h"
 #include "app/studio/motion_controller.h"
 #include "app/studio/playback.h"
@@ -40,6 +41,7 @@ void MainWindow::create_preview() {
   preview_dock_->raise();
   connect(blend_dock_, &BlendDock::blend_changed, preview_dock_, &PreviewDock::set_blend);
   connect(blend_dock_, &BlendDock::problem, log_, &StudioLog::error);
+  resizeDocks({environments_dock_, preview_dock_}, {260, 340}, Qt::Horizontal);
   // While a take plays the solver leaves the renderer a core; with nothing playing it takes all.
   preview_->set_solver_threads(0);
   connect(playback_, &Playback::playing_changed, preview_, [this](bool playing) {

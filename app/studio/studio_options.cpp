@@ -60,8 +60,7 @@ bool is_qt_option(const std::string& arg) {
 
 const char* studio_usage() {
   return "usage: styleirl-studio [PROJECT] [--environment NAME] [--preview-style NAME] "
-         "[--screenshot FILE [--at SECONDS]] [--bench-frames N] [Qt options]\n"
-         "       styleirl-studio --write-demo FILE";
+         "[--screenshot FILE [--at SECONDS]] [--bench-frames N] [--write-demo FILE] [Qt options]";
 }
 
 ParsedOptions parse_studio_options(int argc, const char* const* argv) {
