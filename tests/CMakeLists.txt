@@ -245,7 +245,8 @@ studio_gui_tests(styleirl_studio_project_tests studio/studio_project_test.cpp
   aLockedProjectIsRefused unsavedChangesAreAskedAbout)
 studio_gui_tests(styleirl_studio_preview_tests studio/studio_preview_test.cpp
   previewSolvesOnTheWorkerThread anotherStyleAndStartSupersede anyEnvironmentOfTheScenario
-  aStyleThatDoesNotFitGivesOneMessage blendSliderChangesThePolicy)
+  aStyleThatDoesNotFitGivesOneMessage blendSliderChangesThePolicy
+  anExampleThatNoLongerReplaysIsFlagged)
 
 # The binary: --screenshot writes a picture and exits 0; a bad option exits 2 naming it.
 add_test(NAME "studio: binary takes a screenshot"

@@ -12,7 +12,19 @@ ExamplesDock::ExamplesDock(QWidget* parent)
 QString ExamplesDock::detail(const ProjectItem& item) const {
   const QString env = item.json.value(QLatin1String("environment")).toString();
   const qsizetype steps = item.json.value(QLatin1String("clips")).toArray().size();
-  return tr("in %1, %n step(s)", nullptr, static_cast<int>(steps)).arg(env);
+  const QString text = tr("in %1, %n step(s)", nullptr, static_cast<int>(steps)).arg(env);
+  const auto r = replays_.find(item.name);
+  if (r == replays_.end() || r->isEmpty()) return text;
+  return tr("%1 — does not replay").arg(text);
+}
+
+bool ExamplesDock::set_replays(const QMap<QString, QString>& replays) {
+  bool changed = false;
+  for (auto it = replays.begin(); it != replays.end(); ++it) {
+    if (replays_.value(it.key(), QString()) != it.value()) changed = true;
+    replays_[it.key()] = it.value();
+  }
+  return changed;
 }
 
 QString ExamplesDock::empty_text() const { return tr("No examples yet"); }

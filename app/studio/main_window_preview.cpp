@@ -9,6 +9,7 @@
 #include "app/studio/blend_dock.h"
 #include "app/studio/clip_browser_dock.h"
 #include "app/studio/environments_dock.h"
+#include "app/studio/examples_dock.h"
 #include "app/studio/main_window.h"
 #include "app/studio/motion_controller.h"
 #include "app/studio/playback.h"
@@ -34,6 +35,9 @@ void MainWindow::create_preview() {
   connect(preview_, &PreviewController::previewed, this, [this](const PreviewResultPtr& r) {
     viewport_->set_preview(r);
     for (const QString& p : r->example_problems) log_->warning(p);
+    if (examples_dock_->set_replays(r->replays) && doc_) {
+      examples_dock_->show_items(doc_->data().examples);
+    }
   });
   connect(preview_dock_, &PreviewDock::problem, log_, &StudioLog::error);
   blend_dock_ = new BlendDock(preview_, this);
@@ -87,6 +91,8 @@ void MainWindow::bind_preview(ProjectDocument* doc) {
     if (s == Section::styles) {
       styles_dock_->show_items(doc->data().styles);
       preview_dock_->refresh_styles();
+    } else if (s == Section::examples) {
+      examples_dock_->show_items(doc->data().examples);
     }
   });
 }

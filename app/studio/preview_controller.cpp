@@ -69,6 +69,7 @@ void PreviewController::send(const PreviewSpec& spec) {
   r.label = spec.label;
   r.start = spec.start;
   r.examples = spec.examples;
+  r.style = spec.style;
   r.solver_threads = solver_threads_;
   // Order matters: latest first, then the flag, so the worker never clears a cancel meant for
   // the request it is about to start.

@@ -23,7 +23,8 @@ struct PreviewSpec {
   std::vector<double> coefficients;
   QString label;
   int start = 0;
-  std::vector<ScenarioExample> examples;
+  std::vector<NamedExample> examples;
+  QString style;  // the previewed style, whose examples the overlay draws; empty for a blend
 };
 
 class PreviewController : public QObject {

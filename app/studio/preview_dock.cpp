@@ -155,14 +155,8 @@ bool PreviewDock::make_spec(PreviewSpec& spec, QString* problem) const {
   spec.coefficients = {1.0};
   spec.start = start();
   spec.label = tr("%1 in %2").arg(style_item->name, spec.environment.name);
-  for (const ProjectItem& e : d.examples) {
-    QString of_style;
-    Result<ScenarioExample> ex = example_of(e, &of_style);
-    if (ex && of_style == style_item->name &&
-        ex->environment == spec.environment.name.toStdString()) {
-      spec.examples.push_back(std::move(*ex));
-    }
-  }
+  spec.style = style_item->name;
+  add_examples(spec);
   return true;
 }
 
@@ -190,7 +184,18 @@ bool PreviewDock::make_blend_spec(const BlendChoice& blend, PreviewSpec& spec,
   spec.coefficients = blend.coefficients;
   spec.start = start();
   spec.label = tr("%1 in %2").arg(blend_label(blend), spec.environment.name);
+  add_examples(spec);
   return true;
+}
+
+void PreviewDock::add_examples(PreviewSpec& spec) const {
+  for (const ProjectItem& e : doc_->data().examples) {
+    QString of_style;
+    Result<ScenarioExample> ex = example_of(e, &of_style);
+    if (ex && ex->environment == spec.environment.name.toStdString()) {
+      spec.examples.push_back({e.name, of_style, std::move(*ex)});
+    }
+  }
 }
 
 void PreviewDock::request(PreviewController::Mode mode) {

@@ -61,6 +61,8 @@ class PreviewDock : public QDockWidget {
 
  private:
   void request(PreviewController::Mode mode = PreviewController::Mode::supersede);
+  // The project's examples recorded in spec's environment.
+  void add_examples(PreviewSpec& spec) const;
   bool make_blend_spec(const BlendChoice& blend, PreviewSpec& spec, QString* problem) const;
   void show_result(const PreviewResultPtr& r);
   void show_failure(const QString& message);

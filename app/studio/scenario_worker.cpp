@@ -101,8 +101,10 @@ Status roll_out(const PreviewRequest& r, const ScenarioMdp& mdp, const Solution&
 }
 
 void replay_examples(const PreviewRequest& r, const ScenarioMdp& mdp, PreviewResult& out) {
-  for (const ScenarioExample& e : r.examples) {
-    Result<Trajectory> t = encode_example(mdp, e);
+  for (const NamedExample& e : r.examples) {
+    Result<Trajectory> t = encode_example(mdp, e.example);
+    out.replays[e.name] = t ? QString() : q(t.error());
+    if (r.style.isEmpty() || e.style != r.style) continue;
     if (t) {
       out.example_paths.push_back(mdp.poses(*t));
     } else {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <QMap>
 #include <QMetaType>
 #include <QObject>
 #include <QString>
@@ -40,6 +41,11 @@ struct PreviewCancel {
   std::atomic<bool> cancel{false};  // set when a newer request supersedes the running one
 };
 
+struct NamedExample {
+  QString name, style;  // the project entry's name and the style it shows
+  ScenarioExample example;
+};
+
 struct PreviewRequest {
   int generation = 0;
   ProjectItem environment;
@@ -47,11 +53,14 @@ struct PreviewRequest {
   // The styles and their blend coefficients (one style: coefficient 1).
   std::vector<StyleEntry> styles;
   std::vector<double> coefficients;
-  QString label;                          // what the playback shows ("playful in map_crates")
-  int start = 0;                          // index into the environment's starts
-  int steps = 80;                         // the rollout's length in clips (it stops at the goal)
-  int solver_threads = 0;                 // ThreadCap for the solve; 0: no cap
-  std::vector<ScenarioExample> examples;  // recorded in this environment: the overlay's paths
+  QString label;           // what the playback shows ("playful in map_crates")
+  int start = 0;           // index into the environment's starts
+  int steps = 80;          // the rollout's length in clips (it stops at the goal)
+  int solver_threads = 0;  // ThreadCap for the solve; 0: no cap
+  // The examples recorded in this environment, each replayed; those of `style` (the previewed
+  // style; empty for a blend) are the overlay's paths.
+  std::vector<NamedExample> examples;
+  QString style;
 };
 
 // The state the character is in while path clip k plays.
@@ -74,8 +83,10 @@ struct PreviewResult {
   std::vector<Eigen::Vector2f> root_path;             // the take's root (x, z) at 10 Hz
   std::vector<std::vector<WorldPose>> example_paths;  // one per request example that replays
   QStringList example_problems;                       // the others, one line each
-  std::vector<double> weights;                        // in the MDP's feature order
-  uint64_t policy_hash = 0;                           // FNV-1a of the policy's actions
+  // Every request example by name: empty when it replays, else why not.
+  QMap<QString, QString> replays;
+  std::vector<double> weights;  // in the MDP's feature order
+  uint64_t policy_hash = 0;     // FNV-1a of the policy's actions
   // The value per map cell (max over clips and headings), nz rows of nx; empty for navigation.
   int value_nx = 0, value_nz = 0;
   std::vector<float> cell_values;

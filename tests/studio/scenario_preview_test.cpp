@@ -172,7 +172,9 @@ TEST_CASE("the scenario worker previews a style: solved, rolled out to the goal,
   bad.start.x = 1.0;
   bad.start.z = 0.6;
   bad.clips = {"no_such_clip:0"};
-  r.examples = {bad};
+  r.examples = {{QStringLiteral("bad"), QStringLiteral("playful"), bad},
+                {QStringLiteral("other"), QStringLiteral("normal"), bad}};
+  r.style = QStringLiteral("playful");
   const PreviewResultPtr a = run.go(r);
   REQUIRE(a);
   INFO(a->error.toStdString());
@@ -190,6 +192,9 @@ TEST_CASE("the scenario worker previews a style: solved, rolled out to the goal,
   CHECK(a->example_paths.empty());
   REQUIRE(a->example_problems.size() == 1);
   CHECK(a->example_problems.front().contains("no_such_clip"));
+  // Every example is checked, the other style's too; only the previewed style's is drawn.
+  REQUIRE(a->replays.size() == 2);
+  CHECK(a->replays.value(QStringLiteral("other")).contains("no_such_clip"));
   CHECK(a->value_nx == 12);
   CHECK(a->cell_values.size() == 144u);
   // Again, from the other start: the MDP comes from the cache and the solve starts warm.

@@ -6,6 +6,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QJsonArray>
 #include <QProgressBar>
 #include <QSignalSpy>
 #include <QSlider>
@@ -14,7 +15,9 @@
 #include <QThread>
 #include <QUndoStack>
 
+#include "app/studio/add_item.h"
 #include "app/studio/blend_dock.h"
+#include "app/studio/examples_dock.h"
 #include "app/studio/main_window.h"
 #include "app/studio/playback.h"
 #include "app/studio/preview_controller.h"
@@ -138,6 +141,35 @@ class StudioPreviewTest : public QObject {
     QVERIFY(w.statusBar()->currentMessage().contains(QStringLiteral("style 'walk'")));
     QCOMPARE(w.preview()->current(), shown);  // the last preview still plays
     QCOMPARE(w.playback()->path(), shown->path);
+  }
+
+  void anExampleThatNoLongerReplaysIsFlagged() {
+    window_ = demo_window();
+    QVERIFY(window_);
+    MainWindow& w = *window_;
+    QTRY_VERIFY_WITH_TIMEOUT(settled(w), 90000);
+    auto* examples = w.findChild<ExamplesDock*>();
+    QVERIFY(examples);
+    const ProjectItem& good = w.document()->data().examples.front();
+    QVERIFY(!examples->detail_of(good).contains(QStringLiteral("does not replay")));
+    // An example of the normal style whose clips the motion library no longer has.
+    QJsonObject broken = good.json;
+    broken.insert(QStringLiteral("name"), QStringLiteral("broken"));
+    broken.insert(QStringLiteral("clips"), QJsonArray{QStringLiteral("moonwalk:0")});
+    w.document()->undo_stack()->push(new AddItem(w.document(), Section::examples,
+                                                 {QStringLiteral("broken"), broken},
+                                                 QStringLiteral("add")));
+    const int warnings = w.log()->num_warnings();
+    const qsizetype count = w.document()->data().examples.size();
+    QVERIFY(w.preview_dock()->select_start(1));  // a new preview replays the examples again
+    QTRY_VERIFY_WITH_TIMEOUT(settled(w) && w.preview()->current()->replays.contains("broken"),
+                             90000);
+    const ProjectItem& flagged = w.document()->data().examples.back();
+    QVERIFY(examples->detail_of(flagged).contains(QStringLiteral("does not replay")));
+    QVERIFY(!examples->detail_of(good).contains(QStringLiteral("does not replay")));
+    QCOMPARE(w.document()->data().examples.size(), count);  // flagged, not dropped
+    QCOMPARE(w.log()->num_warnings(), warnings + 1);
+    QVERIFY(w.preview()->current()->example_problems.front().contains(QStringLiteral("moonwalk")));
   }
 
   void blendSliderChangesThePolicy() {
