@@ -104,41 +104,101 @@ void start_screenshot(MainWindow& window, const QString& path, double at) {
   });
 }
 
+namespace {
+
+// Frame intervals in ms from consecutive timestamps (ns).
+std::vector<double> intervals_ms(const std::vector<qint64>& t, size_t from) {
+  std::vector<double> ms;
+  for (size_t i = from + 1; i < t.size(); ++i)
+    ms.push_back(static_cast<double>(t[i] - t[i - 1]) * 1e-6);
+  return ms;
+}
+
+// Another style of the previewed one's scenario, for a solve while frames are drawn; empty
+// when there is none.
+QString other_style(MainWindow& window) {
+  const QVector<ProjectItem>& styles = window.document()->data().styles;
+  const QString current = window.preview_dock()->style_name();
+  QString scenario;
+  for (const ProjectItem& s : styles) {
+    if (s.name == current) scenario = s.json.value(QLatin1String("scenario")).toString();
+  }
+  for (const ProjectItem& s : styles) {
+    if (s.name != current && s.json.value(QLatin1String("scenario")).toString() == scenario) {
+      return s.name;
+    }
+  }
+  return {};
+}
+
+struct Bench {
+  std::vector<qint64> times, solve_times;
+  QElapsedTimer clock;
+  double cpu_start = 0;
+  QString line;  // the idle measurement's fields
+  bool solving = false;
+};
+
+}  // namespace
+
+// Draws frames continuously: `frames` with no worker running, then (when the project previews
+// a style) while the worker re-solves the preview for another style of its scenario, warm on
+// the cached MDP with the solver's threads capped as in any preview that plays.
 void start_bench(MainWindow& window, int frames) {
   for (QDockWidget* d : window.findChildren<QDockWidget*>()) d->hide();
   window.viewport()->setFixedSize(1280, 720);
   window.adjustSize();
   when_playing(window, [&window, frames] {
-    auto times = std::make_shared<std::vector<qint64>>();
-    auto clock = std::make_shared<QElapsedTimer>();
-    clock->start();
-    auto cpu_start = std::make_shared<double>(0);
+    auto b = std::make_shared<Bench>();
+    b->clock.start();
     constexpr int kWarmup = 10;
     ViewportWidget* v = window.viewport();
-    QObject::connect(
-        v, &ViewportWidget::frame_drawn, &window, [&window, v, times, clock, frames, cpu_start] {
-          times->push_back(clock->nsecsElapsed());
-          if (static_cast<int>(times->size()) == kWarmup + 1) *cpu_start = process_cpu_seconds();
-          if (static_cast<int>(times->size()) < frames + kWarmup + 1) return;
-          v->set_continuous(false);
-          std::vector<double> ms;
-          for (size_t i = kWarmup + 1; i < times->size(); ++i) {
-            ms.push_back(static_cast<double>((*times)[i] - (*times)[i - 1]) * 1e-6);
-          }
-          const double total_s = static_cast<double>(times->back() - (*times)[kWarmup]) * 1e-9;
-          const double cpu_ms =
-              (process_cpu_seconds() - *cpu_start) * 1e3 / static_cast<double>(ms.size());
-          std::printf(
-              "{\"fps\": %.1f, \"frame_ms_p50\": %.2f, \"frame_ms_p95\": %.2f, "
-              "\"cpu_ms_per_frame\": %.2f, \"frames\": %d, \"width\": %d, \"height\": %d, "
-              "\"renderer\": \"%s\"}\n",
-              static_cast<double>(ms.size()) / total_s, percentile(ms, 0.5), percentile(ms, 0.95),
-              cpu_ms, static_cast<int>(ms.size()), v->width(), v->height(),
-              qPrintable(v->gl_renderer()));
-          std::fflush(stdout);
-          QObject::disconnect(v, &ViewportWidget::frame_drawn, &window, nullptr);
-          QCoreApplication::exit(0);
-        });
+    auto finish = [&window, v, b] {
+      v->set_continuous(false);
+      QString solve = QStringLiteral("null");
+      if (b->solve_times.size() > 2) {
+        const std::vector<double> ms = intervals_ms(b->solve_times, 0);
+        const double s = static_cast<double>(b->solve_times.back() - b->solve_times.front()) * 1e-9;
+        solve = QString::number(static_cast<double>(ms.size()) / s, 'f', 1) +
+                QStringLiteral(", \"solve_seconds\": %1, \"solver_threads\": %2")
+                    .arg(window.preview()->current()->solve_seconds, 0, 'f', 2)
+                    .arg(window.preview()->solver_threads());
+      }
+      std::printf("{%s, \"fps_during_solve\": %s}\n", qPrintable(b->line), qPrintable(solve));
+      std::fflush(stdout);
+      QObject::disconnect(v, &ViewportWidget::frame_drawn, &window, nullptr);
+      QCoreApplication::exit(0);
+    };
+    QObject::connect(v, &ViewportWidget::frame_drawn, &window, [&window, b, frames, v, finish] {
+      const qint64 now = b->clock.nsecsElapsed();
+      if (b->solving) {
+        b->solve_times.push_back(now);
+        if (!window.preview()->busy()) finish();
+        return;
+      }
+      b->times.push_back(now);
+      if (static_cast<int>(b->times.size()) == kWarmup + 1) b->cpu_start = process_cpu_seconds();
+      if (static_cast<int>(b->times.size()) < frames + kWarmup + 1) return;
+      const std::vector<double> ms = intervals_ms(b->times, kWarmup);
+      const double total_s = static_cast<double>(b->times.back() - b->times[kWarmup]) * 1e-9;
+      const double cpu_ms =
+          (process_cpu_seconds() - b->cpu_start) * 1e3 / static_cast<double>(ms.size());
+      b->line = QStringLiteral(
+                    "\"fps\": %1, \"frame_ms_p50\": %2, \"frame_ms_p95\": %3, "
+                    "\"cpu_ms_per_frame\": %4, \"frames\": %5, \"width\": %6, "
+                    "\"height\": %7, \"renderer\": \"%8\"")
+                    .arg(static_cast<double>(ms.size()) / total_s, 0, 'f', 1)
+                    .arg(percentile(ms, 0.5), 0, 'f', 2)
+                    .arg(percentile(ms, 0.95), 0, 'f', 2)
+                    .arg(cpu_ms, 0, 'f', 2)
+                    .arg(ms.size())
+                    .arg(v->width())
+                    .arg(v->height())
+                    .arg(v->gl_renderer());
+      const QString style = other_style(window);
+      if (style.isEmpty() || !window.preview_dock()->select_style(style)) return finish();
+      b->solving = true;
+    });
     v->set_continuous(true);
   });
 }
