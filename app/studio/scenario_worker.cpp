@@ -1,6 +1,8 @@
 #include "app/studio/scenario_worker.h"
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 
 #include <QJsonDocument>
 #include <QThread>

@@ -4,6 +4,8 @@
 // environment no example came from preview too; a style whose features do not fit gives one
 // message and keeps the window as it was.
 
+#include <cmath>
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QJsonArray>
@@ -177,7 +179,18 @@ class StudioPreviewTest : public QObject {
     QVERIFY(window_);
     MainWindow& w = *window_;
     QTRY_VERIFY_WITH_TIMEOUT(settled(w), 90000);
-    const uint64_t normal = w.preview()->current()->policy_hash;
+    const PreviewResultPtr normal_style = w.preview()->current();
+    const uint64_t normal = normal_style->policy_hash;
+    double norm = 0;
+    for (double x : normal_style->weights) norm += x * x;
+    norm = std::sqrt(norm);
+    auto is_normal_alone = [&](const std::vector<double>& w8) {
+      if (w8.size() != normal_style->weights.size()) return false;
+      for (size_t i = 0; i < w8.size(); ++i) {
+        if (std::abs(w8[i] - normal_style->weights[i] / norm) > 1e-9) return false;
+      }
+      return true;
+    };
     BlendDock& b = *w.blend_dock();
     QUndoStack& undo = *w.document()->undo_stack();
     b.chooser(QStringLiteral("normal"))->click();
@@ -185,11 +198,11 @@ class StudioPreviewTest : public QObject {
     b.slider(QStringLiteral("normal"))->setValue(50);  // as the keyboard would
     b.on_box()->click();
     QCOMPARE(undo.count(), 4);
-    // Normal alone (playful's share 0): the same policy as the normal style's.
+    // Normal alone (playful's share 0): the normal style's unit weight vector.
     QTRY_VERIFY_WITH_TIMEOUT(settled(w) && w.preview()->current()->label.startsWith(
                                                QStringLiteral("blend of normal 100%, playful 0%")),
                              90000);
-    QCOMPARE(w.preview()->current()->policy_hash, normal);
+    QVERIFY(is_normal_alone(w.preview()->current()->weights));
     // A drag of playful's slider: live, only the latest value queued behind the running solve,
     // and one undo step.
     const int sent = w.preview()->requests_sent();
@@ -202,16 +215,17 @@ class StudioPreviewTest : public QObject {
                                                QStringLiteral("blend of normal 50%, playful 50%")),
                              90000);
     QCOMPARE(w.preview()->requests_sent(), sent + 2);  // 10 at once, then 50; never 30
-    const uint64_t blended = w.preview()->current()->policy_hash;
-    QVERIFY(blended != normal);
+    const std::vector<double> blended = w.preview()->current()->weights;
+    QVERIFY(!is_normal_alone(blended));
+    QVERIFY(w.preview()->current()->policy_hash != normal);  // the slider changed the policy
     QCOMPARE(w.playback()->path(), w.preview()->current()->path);
     // Undo puts the slider back and the policy with it; redo brings the blend again.
     undo.undo();
     QCOMPARE(playful->value(), 0);
-    QTRY_VERIFY_WITH_TIMEOUT(settled(w) && w.preview()->current()->policy_hash == normal, 90000);
+    QTRY_VERIFY_WITH_TIMEOUT(settled(w) && is_normal_alone(w.preview()->current()->weights), 90000);
     undo.redo();
     QCOMPARE(playful->value(), 50);
-    QTRY_VERIFY_WITH_TIMEOUT(settled(w) && w.preview()->current()->policy_hash == blended, 90000);
+    QTRY_VERIFY_WITH_TIMEOUT(settled(w) && w.preview()->current()->weights == blended, 90000);
     // Saved as a style: a new entry with the blend's weights, one undo step.
     QString error;
     QVERIFY2(b.save_as_style(QStringLiteral("careful play"), &error), qPrintable(error));
