@@ -196,7 +196,7 @@ catch_discover_tests(styleirl_render_tests TEST_PREFIX "render: " PROPERTIES LAB
 # Xvfb (24-bit, 1600x1000; Qt's offscreen platform has no OpenGL), one at a time so that no two
 # xvfb-run pick the same display.
 add_executable(styleirl_studio_tests studio/project_file_test.cpp studio/playback_test.cpp
-  studio/recording_test.cpp)
+  studio/recording_test.cpp studio/scenario_preview_test.cpp)
 target_link_libraries(styleirl_studio_tests PRIVATE styleirl_studio_lib styleirl_catch_main)
 target_compile_definitions(styleirl_studio_tests PRIVATE STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 styleirl_warnings(styleirl_studio_tests)
@@ -246,8 +246,11 @@ studio_gui_tests(styleirl_studio_window_tests studio/studio_window_test.cpp
 studio_gui_tests(styleirl_studio_project_tests studio/studio_project_test.cpp
   saveAndReopenLoseNothing corruptFileGivesAMessageAndLosesNothing aMissingMotionLibraryIsNamed
   aLockedProjectIsRefused unsavedChangesAreAskedAbout)
+studio_gui_tests(styleirl_studio_preview_tests studio/studio_preview_test.cpp
+  previewSolvesOnTheWorkerThread anotherStyleAndStartSupersede anyEnvironmentOfTheScenario
+  aStyleThatDoesNotFitGivesOneMessage blendSliderChangesThePolicy
+  anExampleThatNoLongerReplaysIsFlagged)
 
-# The binary: --screenshot writes a picture and exits 0; a bad option exits 2 naming it.
 # Drive mode and recording (issue 18): keyboard, virtual gamepad, input script, unplug, and a
 # child studio killed mid-recording and recovered.
 studio_gui_tests(styleirl_studio_drive_tests studio/drive_test.cpp
@@ -258,6 +261,7 @@ target_link_libraries(styleirl_studio_drive_tests PRIVATE SDL2::SDL2)
 target_compile_definitions(styleirl_studio_drive_tests PRIVATE
   STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STYLEIRL_STUDIO_BIN="$<TARGET_FILE:styleirl-studio>")
 add_dependencies(styleirl_studio_drive_tests styleirl-studio)
+# The binary: --screenshot writes a picture and exits 0; a bad option exits 2 naming it.
 add_test(NAME "studio: binary takes a screenshot"
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/studio/screenshot_check.sh ${STYLEIRL_XVFB_RUN}
                  $<TARGET_FILE:styleirl-studio> ${CMAKE_CURRENT_BINARY_DIR}/studio_screenshot.png)
@@ -270,7 +274,14 @@ add_test(NAME "studio: binary refuses an unknown environment"
 set_tests_properties("studio: binary refuses an unknown environment" PROPERTIES LABELS studio
                      RESOURCE_LOCK xvfb
                      ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/studio_config"
-                     PASS_REGULAR_EXPRESSION "no environment called \"Nowhere\" \\(it has: Open ground, Obstacle map\\)\nexit=2\n$")
+                     PASS_REGULAR_EXPRESSION "no environment called \"Nowhere\" \\(it has: map_crates, map_pillars_8m, map_hurdles_10m, navigation, map_corridor_11m, map_garden_9m, map_maze_12m, map_open_6m, map_scatter_12m, map_wall_gap_10m\\)\nexit=2\n$")
+add_test(NAME "studio: binary refuses an unknown preview style"
+         COMMAND sh -c "$0 -a -s '-screen 0 1600x1000x24' $1 --preview-style moonwalk --screenshot x.png 2>&1; echo exit=$?"
+                 ${STYLEIRL_XVFB_RUN} $<TARGET_FILE:styleirl-studio>)
+set_tests_properties("studio: binary refuses an unknown preview style" PROPERTIES LABELS studio
+                     RESOURCE_LOCK xvfb
+                     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/studio_config"
+                     PASS_REGULAR_EXPRESSION "no style called \"moonwalk\" \\(it has: normal, playful, watchful, backward, run, walk\\)\nexit=2\n$")
 add_test(NAME "studio: binary names a corrupt project and exits 1"
          COMMAND sh -c "printf '{\"format\": ' > $2 && $0 -a -s '-screen 0 1600x1000x24' $1 $2 --screenshot x.png 2>&1; echo exit=$?"
                  ${STYLEIRL_XVFB_RUN} $<TARGET_FILE:styleirl-studio>

@@ -1,17 +1,21 @@
 # styleirl_studio_lib: the studio's window, docks, document, undo commands and workers, a
 # library so the tests can drive it; styleirl-studio is main.cpp on top of it.
 add_library(styleirl_studio_lib STATIC
+  add_item.cpp
   automation.cpp
   autosave.cpp
+  blend_dock.cpp
+  change_blend.cpp
   change_settings.cpp
   clip_browser_dock.cpp
+  demo_project.cpp
   drive_controller.cpp
   drive_session.cpp
   drive_worker.cpp
   edit_examples.cpp
-  example_items.cpp
   environment_shapes.cpp
   environments_dock.cpp
+  example_items.cpp
   examples_dock.cpp
   help_dialogs.cpp
   inspector_dock.cpp
@@ -19,16 +23,22 @@ add_library(styleirl_studio_lib STATIC
   main_window.cpp
   main_window_file.cpp
   main_window_menus.cpp
+  main_window_preview.cpp
   motion_controller.cpp
   motion_worker.cpp
   playback.cpp
   playback_bar.cpp
   playback_clock.cpp
+  preview_controller.cpp
+  preview_dock.cpp
+  preview_overlays.cpp
   project_data.cpp
   project_document.cpp
   project_file.cpp
   recording.cpp
   recording_log.cpp
+  scenario_items.cpp
+  scenario_worker.cpp
   section_dock.cpp
   studio_app.cpp
   studio_log.cpp

@@ -17,6 +17,7 @@
 #include "app/studio/project_document.h"
 
 class QLabel;
+class QMenu;
 
 class QProgressBar;
 
@@ -30,6 +31,9 @@ class InspectorDock;
 class LogDock;
 class MotionController;
 class Playback;
+class BlendDock;
+class PreviewController;
+class PreviewDock;
 class PlaybackBar;
 class SectionDock;
 class StudioLog;
@@ -61,6 +65,9 @@ class MainWindow : public QMainWindow {
   ViewportWidget* viewport() const { return viewport_; }
   Playback* playback() const { return playback_; }
   MotionController* motion() const { return motion_; }
+  PreviewController* preview() const { return preview_; }
+  PreviewDock* preview_dock() const { return preview_dock_; }
+  BlendDock* blend_dock() const { return blend_dock_; }
   StudioLog* log() const { return log_; }
   ClipBrowserDock* clip_browser() const { return clips_dock_; }
   DriveController* drive() const { return drive_; }
@@ -77,6 +84,11 @@ class MainWindow : public QMainWindow {
   void create_actions();
   void create_menus();
   void create_docks();
+  // The scenario preview's controller and dock, and their connections (main_window_preview.cpp).
+  void create_preview();
+  void add_overlay_actions(QMenu* view);
+  void bind_preview(ProjectDocument* doc);
+  void update_busy();
   void set_document(std::unique_ptr<ProjectDocument> doc);
   void update_title();
   void show_error(const QString& title, const QString& text);
@@ -94,6 +106,9 @@ class MainWindow : public QMainWindow {
   StudioLog* log_;
   Playback* playback_;
   MotionController* motion_;
+  PreviewController* preview_ = nullptr;
+  PreviewDock* preview_dock_ = nullptr;
+  BlendDock* blend_dock_ = nullptr;
   ViewportWidget* viewport_;
   DriveController* drive_ = nullptr;
   PlaybackBar* playback_bar_ = nullptr;
