@@ -12,6 +12,7 @@ add_executable(styleirl_core_tests
   core/mdp/mdp_binary_test.cpp
   core/mdp/demonstrations_json_test.cpp
   core/mdp/loader_corruption_test.cpp
+  core/mdp/feature_subset_test.cpp
   core/solve/optimal_policy_test.cpp
   core/solve/tie_rule_test.cpp
   core/solve/cancel_test.cpp
@@ -242,6 +243,11 @@ studio_gui_tests(styleirl_studio_window_tests studio/studio_window_test.cpp
 studio_gui_tests(styleirl_studio_project_tests studio/studio_project_test.cpp
   saveAndReopenLoseNothing corruptFileGivesAMessageAndLosesNothing aMissingMotionLibraryIsNamed
   aLockedProjectIsRefused unsavedChangesAreAskedAbout)
+studio_gui_tests(styleirl_studio_learn_tests studio/learn_worker_test.cpp
+  learnsOnTheWorkerThread missingExamplesOrFeaturesAreExplained learnsFromASubsetOfFeatures
+  cancelKeepsTheBestSoFar buildsTheProjectsEntriesOnTheWorker warmRelearnNeedsFewerSolves)
+target_compile_definitions(styleirl_studio_learn_tests PRIVATE
+  STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The binary: --screenshot writes a picture and exits 0; a bad option exits 2 naming it.
 add_test(NAME "studio: binary takes a screenshot"

@@ -30,6 +30,15 @@ add_library(styleirl_studio_lib STATIC
   undo_dock.cpp
   viewport_widget.cpp
   wander_path.cpp
+  add_style.cpp
+  change_learn_settings.cpp
+  distance_plot.cpp
+  learn_controller.cpp
+  learn_inputs.cpp
+  learn_session.cpp
+  learn_settings.cpp
+  learn_worker.cpp
+  learning_dock.cpp
 )
 set_target_properties(styleirl_studio_lib PROPERTIES AUTOMOC ON)
 target_link_libraries(styleirl_studio_lib PUBLIC styleirl_core styleirl_render_gl

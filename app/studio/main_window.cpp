@@ -12,6 +12,7 @@
 #include "app/studio/environments_dock.h"
 #include "app/studio/examples_dock.h"
 #include "app/studio/inspector_dock.h"
+#include "app/studio/learning_dock.h"
 #include "app/studio/log_dock.h"
 #include "app/studio/main_window_actions.h"
 #include "app/studio/motion_controller.h"
@@ -91,6 +92,8 @@ void MainWindow::create_docks() {
   addDockWidget(Qt::RightDockWidgetArea, clips_dock_);
   addDockWidget(Qt::RightDockWidgetArea, inspector_dock_);
   tabifyDockWidget(inspector_dock_, undo_dock_);
+  learning_dock_ = new LearningDock(this);
+  tabifyDockWidget(undo_dock_, learning_dock_);
   inspector_dock_->raise();
   addDockWidget(Qt::BottomDockWidgetArea, log_dock_);
   resizeDocks({environments_dock_, clips_dock_}, {260, 400}, Qt::Horizontal);
@@ -123,6 +126,11 @@ void MainWindow::set_document(std::unique_ptr<ProjectDocument> doc) {
   environments_dock_->show_items(d->data().environments);
   examples_dock_->show_items(d->data().examples);
   styles_dock_->show_items(d->data().styles);
+  learning_dock_->set_document(d);
+  connect(d, &ProjectDocument::items_changed, this, [this, d](Section s) {
+    SectionDock* docks[] = {environments_dock_, examples_dock_, styles_dock_};
+    docks[static_cast<int>(s)]->show_items(d->data().section(s));
+  });
   actions_->bind_undo(d->undo_stack());
   connect(d, &ProjectDocument::modified_changed, this, &MainWindow::update_title);
   connect(d, &ProjectDocument::file_path_changed, this, &MainWindow::update_title);

@@ -26,6 +26,7 @@ class ClipBrowserDock;
 class EnvironmentsDock;
 class ExamplesDock;
 class InspectorDock;
+class LearningDock;
 class LogDock;
 class MotionController;
 class Playback;
@@ -62,6 +63,7 @@ class MainWindow : public QMainWindow {
   MotionController* motion() const { return motion_; }
   StudioLog* log() const { return log_; }
   ClipBrowserDock* clip_browser() const { return clips_dock_; }
+  LearningDock* learning() const { return learning_dock_; }
   QString last_error() const { return last_error_; }
   QMessageBox* error_box() const { return error_box_; }
   void reset_layout();
@@ -100,6 +102,7 @@ class MainWindow : public QMainWindow {
   InspectorDock* inspector_dock_ = nullptr;
   ClipBrowserDock* clips_dock_ = nullptr;
   UndoDock* undo_dock_ = nullptr;
+  LearningDock* learning_dock_ = nullptr;
   LogDock* log_dock_ = nullptr;
   QLabel* status_label_ = nullptr;
   QProgressBar* busy_ = nullptr;

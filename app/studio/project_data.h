@@ -8,6 +8,8 @@
 #include <QString>
 #include <QVector>
 
+#include "app/studio/learn_settings.h"
+
 namespace styleirl::studio {
 
 // Settings that belong to the project (undoable; preferences live in QSettings instead).
@@ -17,6 +19,7 @@ struct ProjectSettings {
   int wander_seed = 1;          // the preview's walk over the motion graph
   int wander_clips = 24;        // its length in clips (1 .. 1000)
   bool shadows = true;
+  LearnSettings learning;  // features, priority and algorithm (learn_settings.h)
   bool operator==(const ProjectSettings&) const = default;
 };
 

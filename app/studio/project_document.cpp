@@ -91,4 +91,26 @@ void ProjectDocument::apply_settings(const ProjectSettings& settings) {
   emit settings_changed(settings);
 }
 
+QVector<ProjectItem>& ProjectDocument::items(Section section) {
+  switch (section) {
+    case Section::environments:
+      return data_.environments;
+    case Section::examples:
+      return data_.examples;
+    case Section::styles:
+      break;
+  }
+  return data_.styles;
+}
+
+void ProjectDocument::insert_item(Section section, int row, const ProjectItem& item) {
+  items(section).insert(row, item);
+  emit items_changed(section);
+}
+
+void ProjectDocument::remove_item(Section section, int row) {
+  items(section).removeAt(row);
+  emit items_changed(section);
+}
+
 }  // namespace styleirl::studio

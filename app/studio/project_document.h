@@ -43,14 +43,19 @@ class ProjectDocument : public QObject {
 
   // Used by the undo commands only.
   void apply_settings(const ProjectSettings& settings);
+  void insert_item(Section section, int row, const ProjectItem& item);
+  void remove_item(Section section, int row);
 
  signals:
   void settings_changed(const ProjectSettings& settings);
+  // An entry of the section was added or removed.
+  void items_changed(styleirl::studio::Section section);
   void modified_changed(bool modified);
   void file_path_changed(const QString& path);
 
  private:
   bool take_lock(const QString& path, QString* error);
+  QVector<ProjectItem>& items(Section section);
 
   ProjectData data_;
   QString file_path_;

@@ -100,6 +100,10 @@ ProjectSettings read_settings(Reader& r, const QJsonObject& o) {
   s.wander_seed = static_cast<int>(seed);
   s.wander_clips = static_cast<int>(clips);
   s.shadows = r.boolean(o, "shadows", s.shadows, w);
+  if (QString e = read_learn_settings(o.value(QLatin1String("learning")), &s.learning);
+      !e.isEmpty()) {
+    r.fail(e);
+  }
   return s;
 }
 
@@ -183,6 +187,7 @@ QByteArray project_json(const ProjectData& d, const QString& base_dir) {
                        {"wander_seed", s.wander_seed},
                        {"wander_clips", s.wander_clips},
                        {"shadows", s.shadows}};
+  if (s.learning != LearnSettings{}) settings.insert("learning", learn_settings_json(s.learning));
   QJsonObject top{{"format", QLatin1String(kProjectFormat)},
                   {"name", d.name},
                   {"motion_library", motion},
