@@ -193,7 +193,8 @@ catch_discover_tests(styleirl_render_tests TEST_PREFIX "render: " PROPERTIES LAB
 # The studio (labelled studio). Its plain parts need no display; the window's tests run under
 # Xvfb (24-bit, 1600x1000; Qt's offscreen platform has no OpenGL), one at a time so that no two
 # xvfb-run pick the same display.
-add_executable(styleirl_studio_tests studio/project_file_test.cpp studio/playback_test.cpp)
+add_executable(styleirl_studio_tests studio/project_file_test.cpp studio/playback_test.cpp
+  studio/learn_settings_test.cpp)
 target_link_libraries(styleirl_studio_tests PRIVATE styleirl_studio_lib styleirl_catch_main)
 target_compile_definitions(styleirl_studio_tests PRIVATE STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 styleirl_warnings(styleirl_studio_tests)
@@ -247,6 +248,12 @@ studio_gui_tests(styleirl_studio_learn_tests studio/learn_worker_test.cpp
   learnsOnTheWorkerThread missingExamplesOrFeaturesAreExplained learnsFromASubsetOfFeatures
   cancelKeepsTheBestSoFar buildsTheProjectsEntriesOnTheWorker warmRelearnNeedsFewerSolves)
 target_compile_definitions(styleirl_studio_learn_tests PRIVATE
+  STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+studio_gui_tests(styleirl_studio_learning_dock_tests studio/learning_dock_test.cpp
+  featuresAreListedWithFormulasAndChoicesUndo learnAddsAStyleThatUndoRemoves
+  compareDrawsOneCurvePerAlgorithm dockExplainsMissingExamplesOrFeatures
+  plotDrawsEveryCurveInItsColour)
+target_compile_definitions(styleirl_studio_learning_dock_tests PRIVATE
   STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The binary: --screenshot writes a picture and exits 0; a bad option exits 2 naming it.

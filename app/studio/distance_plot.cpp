@@ -56,14 +56,22 @@ QVector<double> nice_ticks(double lo, double hi, int n) {
   QVector<double> out;
   if (!(hi > lo) || n < 1) return {lo};
   const double raw = (hi - lo) / n;
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = mag;
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    step = m * mag;
-    if (step >= raw) break;
+  const int e = static_cast<int>(std::floor(std::log10(raw)));
+  const double mag = std::pow(10.0, e);
+  double m = 10;
+  for (double c : {1.0, 2.0, 5.0}) {
+    if (c * mag >= raw) {
+      m = c;
+      break;
+    }
   }
-  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step) {
-    out.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
+  // k * m * 10^e, computed so that decimal ticks come out as the nearest double (0.6, not
+  // 0.6000000000000001): exact integers divided by an exact power of ten.
+  const double inv = e < 0 ? std::pow(10.0, -e) : 1.0;
+  const double scale = e < 0 ? 1.0 : mag;
+  auto value = [&](double k) { return k * m * scale / inv; };
+  for (double k = std::ceil(lo / (m * mag) - 1e-9); value(k) <= hi + m * mag * 1e-9; k += 1) {
+    out.push_back(value(k) == 0 ? 0.0 : value(k));
   }
   return out;
 }

@@ -36,7 +36,7 @@ struct LearnRequest {
   std::vector<std::string> priority;  // tie-breaking order, names; others follow in index order
   Algorithm algorithm = Algorithm::kConvex;
   int max_iterations = 40;
-  int patience = 12;               // iterations without a better best distance; 0: none
+  int patience = 0;                // iterations without a better best distance; 0: none
   double time_budget_seconds = 0;  // 0: none
   bool warm = true;                // continue the previous learner when only examples were added
   QString label;                   // the curve's name ("Convex AL", "warm re-learn")

@@ -12,6 +12,7 @@
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QScrollArea>
 #include <QSpinBox>
 #include <QTreeWidget>
@@ -58,6 +59,30 @@ QMap<QString, QString> environment_kinds(const ProjectData& d) {
   return out;
 }
 
+// Two panes, side by side when there is room for both (a wide or floating dock), else one
+// above the other.
+class SideBySide : public QWidget {
+ public:
+  SideBySide(QWidget* first, QWidget* second)
+      : layout_(new QBoxLayout(QBoxLayout::TopToBottom, this)) {
+    layout_->setContentsMargins(6, 6, 6, 6);
+    layout_->addWidget(first, 2);
+    layout_->addWidget(second, 3);
+  }
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override {
+    const bool wide = event->size().width() >= 820;
+    layout_->setDirection(wide ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
+    layout_->setStretch(0, wide ? 2 : 0);
+    layout_->setStretch(1, wide ? 3 : 1);
+    QWidget::resizeEvent(event);
+  }
+
+ private:
+  QBoxLayout* layout_;
+};
+
 constexpr Algorithm kAlgorithms[] = {Algorithm::kConvex, Algorithm::kProjection,
                                      Algorithm::kMaxMargin};
 
@@ -66,8 +91,9 @@ constexpr Algorithm kAlgorithms[] = {Algorithm::kConvex, Algorithm::kProjection,
 LearningDock::LearningDock(QWidget* parent)
     : QDockWidget(tr("Learning"), parent), learn_(new LearnController(this)) {
   setObjectName(QStringLiteral("LearningDock"));
-  auto* body = new QWidget;
-  auto* layout = new QVBoxLayout(body);
+  auto* controls = new QWidget;
+  auto* layout = new QVBoxLayout(controls);
+  layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(make_choices());
   layout->addWidget(make_buttons());
   progress_ = new QProgressBar;
@@ -80,15 +106,23 @@ LearningDock::LearningDock(QWidget* parent)
   status_->setWordWrap(true);
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(status_);
-  results_ = new QLabel;
-  results_->setWordWrap(true);
-  layout->addWidget(results_);
+  layout->addStretch();
+  auto* charts = new QWidget;
+  auto* right = new QVBoxLayout(charts);
+  right->setContentsMargins(0, 0, 0, 0);
   plot_ = new DistancePlot;
   plot_->setMinimumHeight(220);
-  layout->addWidget(plot_, 1);
+  right->addWidget(plot_, 1);
   log_ = new QCheckBox(tr("Logarithmic distance axis"));
+  log_->setObjectName(QStringLiteral("LearnLogScale"));
   connect(log_, &QCheckBox::toggled, plot_, &DistancePlot::set_log_scale);
-  layout->addWidget(log_);
+  right->addWidget(log_);
+  results_ = new QLabel;
+  results_->setObjectName(QStringLiteral("LearnResults"));
+  results_->setWordWrap(true);
+  results_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  right->addWidget(results_);
+  auto* body = new SideBySide(controls, charts);
   auto* scroll = new QScrollArea;
   scroll->setWidgetResizable(true);
   scroll->setWidget(body);
