@@ -39,6 +39,7 @@ add_library(styleirl_studio_lib STATIC
   learn_settings.cpp
   learn_worker.cpp
   learning_dock.cpp
+  learning_dock_features.cpp
 )
 set_target_properties(styleirl_studio_lib PROPERTIES AUTOMOC ON)
 target_link_libraries(styleirl_studio_lib PUBLIC styleirl_core styleirl_render_gl

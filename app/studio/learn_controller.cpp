@@ -85,6 +85,14 @@ void LearnController::cancel() {
   since_cancel_.start();
 }
 
+void LearnController::drop() {
+  if (cancel_) cancel_->store(true);
+  ++generation_;
+  const bool was_busy = busy();
+  pending_ = 0;
+  if (was_busy) emit busy_changed(false);
+}
+
 void LearnController::describe(const QString& motion_library, const ProjectItem& environment) {
   emit request_describe(motion_library, environment);
 }

@@ -29,6 +29,8 @@ class LearnController : public QObject {
   // the learner kept for warm re-learns is left as it was.
   void compare(const ProjectLearnJob& job, const std::vector<Algorithm>& algorithms);
   void cancel();
+  // Cancels what runs and drops its results (the project changed): not busy afterwards.
+  void drop();
   // The scenario features of an environment entry (answered by described()).
   void describe(const QString& motion_library, const ProjectItem& environment);
 
