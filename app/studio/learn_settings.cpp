@@ -50,6 +50,7 @@ QJsonObject learn_settings_json(const LearnSettings& s) {
   if (s.max_iterations != defaults.max_iterations) {
     o.insert(QStringLiteral("max_iterations"), s.max_iterations);
   }
+  if (!s.examples_off.isEmpty()) o.insert(QStringLiteral("examples_off"), strings(s.examples_off));
   for (auto it = s.scenarios.begin(); it != s.scenarios.end(); ++it) {
     o.insert(it.key(), QJsonObject{{"priority", strings(it->priority)}, {"off", strings(it->off)}});
   }
@@ -78,6 +79,12 @@ QString read_learn_settings(const QJsonValue& value, LearnSettings* out) {
         return tr("settings: learning: \"max_iterations\" must be a whole number from 1 to 1000");
       }
       out->max_iterations = static_cast<int>(n);
+    } else if (key == QLatin1String("examples_off")) {
+      if (QString e =
+              read_strings(o, "examples_off", QStringLiteral("examples"), &out->examples_off);
+          !e.isEmpty()) {
+        return tr("settings: learning: \"examples_off\" must be an array of example names");
+      }
     } else if (it->isObject()) {
       FeatureChoice c;
       if (QString e = read_strings(it->toObject(), "priority", key, &c.priority); !e.isEmpty()) {

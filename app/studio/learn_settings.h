@@ -2,9 +2,9 @@
 // LearnSettings: the project's learning choices (part of ProjectSettings, so undoable and saved
 // with the project): per scenario kind ("map", "navigation") the features left out of learning
 // and the tie-breaking priority order (optimal_policy.h: features not listed follow in the
-// scenario's order), and the algorithm and iteration limit. Stored under "settings"/"learning"
-// in the project file (docs/formats.md); a project without it uses every feature, the
-// scenario's own order and Convex AL.
+// scenario's order), the examples left out, and the algorithm and iteration limit. Stored under
+// "settings"/"learning" in the project file (docs/formats.md); a project without it uses every
+// feature, the scenario's own order and Convex AL.
 
 #include <QJsonObject>
 #include <QMap>
@@ -21,6 +21,7 @@ struct FeatureChoice {
 
 struct LearnSettings {
   QMap<QString, FeatureChoice> scenarios;        // by scenario kind
+  QStringList examples_off;                      // examples (by name) not learned from
   QString algorithm = QStringLiteral("convex");  // make_learner.h's names
   int max_iterations = 40;                       // 1 .. 1000
   bool operator==(const LearnSettings&) const = default;

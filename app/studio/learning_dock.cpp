@@ -10,6 +10,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QResizeEvent>
@@ -149,6 +150,12 @@ QWidget* LearningDock::make_choices() {
   examples_ = new QLabel;
   examples_->setWordWrap(true);
   form->addRow(tr("Examples"), examples_);
+  example_list_ = new QListWidget;
+  example_list_->setObjectName(QStringLiteral("LearnExamples"));
+  example_list_->setMaximumHeight(110);
+  example_list_->setToolTip(tr("Untick an example to leave it out (e.g. another style's)."));
+  connect(example_list_, &QListWidget::itemChanged, this, [this] { on_example_changed(); });
+  form->addRow(example_list_);
   auto* list = new FeatureList(this);
   list->setObjectName(QStringLiteral("LearnFeatures"));
   // After the drop has finished: the list is rebuilt from the settings it changes.
@@ -264,7 +271,9 @@ ProjectLearnJob LearningDock::job() const {
   const ProjectData& d = doc_->data();
   j.motion_library = d.motion_library;
   j.environments = d.environments;
-  j.examples = d.examples;
+  for (const ProjectItem& e : d.examples) {
+    if (!d.settings.learning.examples_off.contains(e.name)) j.examples.push_back(e);
+  }
   j.scenario = scenario();
   LearnRequest& r = j.request;
   for (const QString& f : checked_features()) r.features.push_back(f.toStdString());

@@ -19,6 +19,7 @@ class QCheckBox;
 class QComboBox;
 class QLabel;
 class QLineEdit;
+class QListWidget;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
@@ -38,6 +39,8 @@ class LearningDock : public QDockWidget {
   LearnController* controller() const { return learn_; }
   DistancePlot* plot() const { return plot_; }
   QString scenario() const;  // the kind shown ("map"), empty when none
+  // The examples ticked to learn from (of the scenario shown).
+  QStringList checked_examples() const;
   // The features in the list's order (priority, top first) and the ticked ones.
   QStringList feature_order() const;
   QStringList checked_features() const;
@@ -60,6 +63,8 @@ class LearningDock : public QDockWidget {
   ProjectLearnJob job() const;
   void refresh_scenarios();
   void refresh_features();
+  void refresh_examples();
+  void on_example_changed();
   void describe_missing();
   void edit_choice(const FeatureChoice& choice, const QString& text);
   void on_item_changed();
@@ -73,6 +78,7 @@ class LearningDock : public QDockWidget {
   LearnController* learn_;
   QComboBox* scenario_ = nullptr;
   QLabel* examples_ = nullptr;
+  QListWidget* example_list_ = nullptr;
   QTreeWidget* features_ = nullptr;
   QComboBox* algorithm_ = nullptr;
   QSpinBox* max_iter_ = nullptr;

@@ -4,6 +4,7 @@
 
 #include <QComboBox>
 #include <QLabel>
+#include <QListWidget>
 #include <QSpinBox>
 #include <QTreeWidget>
 
@@ -105,21 +106,8 @@ void LearningDock::refresh_features() {
     item->setFlags(Qt::NoItemFlags);
     item->setFirstColumnSpanned(true);
   }
-  int n = 0;
-  QStringList envs;
-  const QMap<QString, QString> kind_of = environment_kinds(doc_->data());
-  for (const ProjectItem& item : doc_->data().examples) {
-    const QString env = item.json.value(QLatin1String("environment")).toString();
-    if (kind_of.value(env) != kind || kind.isEmpty()) continue;
-    ++n;
-    if (!envs.contains(env)) envs << env;
-  }
-  if (!kind.isEmpty()) {
-    examples_->setText(
-        n ? tr("%n example(s) in %1", nullptr, n).arg(envs.join(QStringLiteral(", ")))
-          : tr("None yet: record examples in an environment of this scenario."));
-  }
   updating_ = false;
+  refresh_examples();
   describe_missing();
 }
 
@@ -185,6 +173,58 @@ void LearningDock::move_feature(int row, int step) {
       features_->setCurrentItem(features_->topLevelItem(i));
     }
   }
+}
+
+void LearningDock::refresh_examples() {
+  const QString kind = scenario();
+  const QMap<QString, QString> kind_of = environment_kinds(doc_->data());
+  const QStringList off = doc_->data().settings.learning.examples_off;
+  updating_ = true;
+  example_list_->clear();
+  int n = 0;
+  QStringList envs;
+  for (const ProjectItem& item : doc_->data().examples) {
+    const QString env = item.json.value(QLatin1String("environment")).toString();
+    if (kind.isEmpty() || kind_of.value(env) != kind) continue;
+    auto* row = new QListWidgetItem(tr("%1 — in %2").arg(item.name, env), example_list_);
+    row->setData(Qt::UserRole, item.name);
+    row->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
+    row->setCheckState(off.contains(item.name) ? Qt::Unchecked : Qt::Checked);
+    if (off.contains(item.name)) continue;
+    ++n;
+    if (!envs.contains(env)) envs << env;
+  }
+  example_list_->setVisible(example_list_->count() > 0);
+  if (!kind.isEmpty()) {
+    examples_->setText(
+        n ? tr("%n example(s) ticked, in %1", nullptr, n).arg(envs.join(QStringLiteral(", ")))
+          : tr("None yet: record examples in an environment of this scenario."));
+  }
+  updating_ = false;
+}
+
+QStringList LearningDock::checked_examples() const {
+  QStringList out;
+  for (int i = 0; i < example_list_->count(); ++i) {
+    const QListWidgetItem* row = example_list_->item(i);
+    if (row->checkState() == Qt::Checked) out << row->data(Qt::UserRole).toString();
+  }
+  return out;
+}
+
+void LearningDock::on_example_changed() {
+  if (updating_ || !doc_) return;
+  LearnSettings s = doc_->data().settings.learning;
+  for (int i = 0; i < example_list_->count(); ++i) {
+    const QListWidgetItem* row = example_list_->item(i);
+    const QString name = row->data(Qt::UserRole).toString();
+    s.examples_off.removeAll(name);
+    if (row->checkState() != Qt::Checked) s.examples_off << name;
+  }
+  if (s == doc_->data().settings.learning) return;
+  const bool more = s.examples_off.size() < doc_->data().settings.learning.examples_off.size();
+  doc_->undo_stack()->push(new ChangeLearnSettings(
+      doc_, s, more ? tr("Learn from an example") : tr("Leave an example out of learning")));
 }
 
 }  // namespace styleirl::studio

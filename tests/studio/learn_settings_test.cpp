@@ -31,6 +31,7 @@ TEST_CASE("learning settings: written, read back equal") {
   LearnSettings& s = d.settings.learning;
   s.algorithm = QStringLiteral("projection");
   s.max_iterations = 75;
+  s.examples_off = {"take 3"};
   s.scenarios[QStringLiteral("map")] = {{"in_goal", "moving_s"}, {"jump"}};
   s.scenarios[QStringLiteral("navigation")] = {{}, {"facing"}};
   const ProjectRead r = parse_project(project_json(d, QStringLiteral("/data")), "/data");
@@ -63,6 +64,8 @@ TEST_CASE("learning settings: each malformed value is named") {
         "settings: learning: map: \"off\" must be an array of feature names");
   CHECK(error_of("{\"map\": {\"priority\": \"jump\"}}") ==
         "settings: learning: map: \"priority\" must be an array of feature names");
+  CHECK(error_of("{\"examples_off\": [1]}") ==
+        "settings: learning: \"examples_off\" must be an array of example names");
   CHECK(error_of("{\"map\": true}") ==
         "settings: learning: \"map\" must be a scenario's object of \"priority\" and \"off\"");
   CHECK(error_of("{\"map\": {\"priority\": [\"in_goal\"]}}").isEmpty());

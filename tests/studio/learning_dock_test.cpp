@@ -6,6 +6,7 @@
 
 #include <QCheckBox>
 #include <QElapsedTimer>
+#include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -141,8 +142,14 @@ class LearningDockTest : public QObject {
   }
 
   void learnAddsAStyleThatUndoRemoves() {
-    LearningDock* dock = open(3);
+    LearningDock* dock = open(4);
     QVERIFY(dock);
+    // One example left out (an undoable choice of the project).
+    auto* examples = dock->findChild<QListWidget*>(QStringLiteral("LearnExamples"));
+    QCOMPARE(examples->count(), 4);
+    examples->item(3)->setCheckState(Qt::Unchecked);
+    QCOMPARE(window_->document()->data().settings.learning.examples_off, QStringList{"normal 3"});
+    QCOMPARE(dock->checked_examples().size(), 3);
     features(dock)->topLevelItem(4)->setCheckState(0, Qt::Unchecked);  // jump
     dock->set_style_name(QStringLiteral("careful"));
     QSignalSpy learned(dock, &LearningDock::learned);
@@ -222,7 +229,8 @@ class LearningDockTest : public QObject {
   void learnsTheBundledMapStyle() {
     const QString path = dir_.filePath(QStringLiteral("maps.styleirl"));
     ProjectData d = bundled_map_project("normal");
-    d.settings.learning.max_iterations = 14;  // the shipped style stopped at 13
+    d.settings.learning.max_iterations = qEnvironmentVariableIntValue("STYLEIRL_LEARN_ITERATIONS");
+    if (d.settings.learning.max_iterations <= 0) d.settings.learning.max_iterations = 14;
     QCOMPARE(d.environments.size(), 3);
     QCOMPARE(d.examples.size(), 9);
     QString error;
@@ -230,8 +238,17 @@ class LearningDockTest : public QObject {
     LearningDock* dock = open_path(path);
     QVERIFY(dock);
     dock->set_style_name(QStringLiteral("normal"));
+    window_->playback()->pause();  // the preview's rendering would share the cores
     QElapsedTimer t;
     t.start();
+    auto log =
+        connect(dock->controller(), &LearnController::progress, this, [&](const LearnProgress& p) {
+          qInfo("%.1f s: iteration %d, best distance %.4f, %d solves",
+                static_cast<double>(t.elapsed()) / 1000, p.iteration, p.best_distance, p.solves);
+        });
+    connect(dock->controller(), &LearnController::building, this, [&](const QString& what) {
+      qInfo("%.1f s: building %s", static_cast<double>(t.elapsed()) / 1000, qPrintable(what));
+    });
     QSignalSpy learned(dock, &LearningDock::learned);
     QVERIFY(click_and_wait(dock, "LearnButton"));
     const LearnOutcome o = learned.takeFirst().at(0).value<LearnOutcome>();
@@ -245,6 +262,7 @@ class LearningDockTest : public QObject {
     QCOMPARE(window_->document()->data().styles.size(), 1);
     // The shipped style came from the same examples: this answer is at least as near.
     QVERIFY(o.distance <= 1.7465556633858805 + 1e-6);
+    disconnect(log);
     dock->findChild<QCheckBox*>(QStringLiteral("LearnLogScale"))->setChecked(true);
     dock->setFloating(true);
     dock->resize(1100, 620);
