@@ -175,6 +175,7 @@ LearnOutcome LearnSession::run(const LearnRequest& r, const std::atomic<bool>* c
       make_setup(r, s.features, s.priority, s.keys, s.steps, s.sources, s.examples, s.environments);
   if (!out.message.isEmpty()) return out;
   out.warm = can_continue(r, s.keys);
+  if (out.warm) out.curve = tr("%1 (warm)").arg(r.label);
   int solves_before = 0;
   if (out.warm) {
     solves_before = learner_->oracle().solves();
@@ -212,7 +213,7 @@ LearnOutcome LearnSession::run(const LearnRequest& r, const std::atomic<bool>* c
     const LearnerReport& rep = learner.last();
     LearnProgress p;
     p.generation = r.generation;
-    p.curve = r.label;
+    p.curve = out.curve;
     p.iteration = rep.iteration;
     p.distance = rep.distance;
     p.best_distance = rep.best_distance;

@@ -301,10 +301,7 @@ void LearningDock::learn() {
   comparing_ = false;
   learning_name_ = style_name_->text();
   learning_scenario_ = scenario();
-  ProjectLearnJob j = job();
-  if (j.request.warm && learn_->generation() > 0) {
-    j.request.label = tr("%1 (re-learn)").arg(j.request.label);
-  }
+  const ProjectLearnJob j = job();
   plot_->clear();
   curves_.clear();
   results_->clear();

@@ -201,6 +201,7 @@ class LearnWorkerTest : public QObject {
     const LearnOutcome w = run(warm, more);
     QVERIFY2(w.ok, qPrintable(w.message));
     QVERIFY(w.warm);
+    QCOMPARE(w.curve, QStringLiteral("test (warm)"));
     QCOMPARE(w.kept_policies, a.iterations);  // every iteration found one policy
     LearnController cold;
     const LearnOutcome s = run(cold, more);
