@@ -12,6 +12,7 @@ add_executable(styleirl_core_tests
   core/mdp/mdp_binary_test.cpp
   core/mdp/demonstrations_json_test.cpp
   core/mdp/loader_corruption_test.cpp
+  core/mdp/feature_subset_test.cpp
   core/solve/optimal_policy_test.cpp
   core/solve/tie_rule_test.cpp
   core/solve/cancel_test.cpp
@@ -196,7 +197,7 @@ catch_discover_tests(styleirl_render_tests TEST_PREFIX "render: " PROPERTIES LAB
 # Xvfb (24-bit, 1600x1000; Qt's offscreen platform has no OpenGL), one at a time so that no two
 # xvfb-run pick the same display.
 add_executable(styleirl_studio_tests studio/project_file_test.cpp studio/playback_test.cpp
-  studio/recording_test.cpp studio/scenario_preview_test.cpp)
+  studio/recording_test.cpp studio/scenario_preview_test.cpp studio/learn_settings_test.cpp)
 target_link_libraries(styleirl_studio_tests PRIVATE styleirl_studio_lib styleirl_catch_main)
 target_compile_definitions(styleirl_studio_tests PRIVATE STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 styleirl_warnings(styleirl_studio_tests)
@@ -250,6 +251,17 @@ studio_gui_tests(styleirl_studio_preview_tests studio/studio_preview_test.cpp
   previewSolvesOnTheWorkerThread anotherStyleAndStartSupersede anyEnvironmentOfTheScenario
   aStyleThatDoesNotFitGivesOneMessage blendSliderChangesThePolicy
   anExampleThatNoLongerReplaysIsFlagged)
+studio_gui_tests(styleirl_studio_learn_tests studio/learn_worker_test.cpp
+  learnsOnTheWorkerThread missingExamplesOrFeaturesAreExplained learnsFromASubsetOfFeatures
+  cancelKeepsTheBestSoFar buildsTheProjectsEntriesOnTheWorker warmRelearnNeedsFewerSolves)
+target_compile_definitions(styleirl_studio_learn_tests PRIVATE
+  STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+studio_gui_tests(styleirl_studio_learning_dock_tests studio/learning_dock_test.cpp
+  featuresAreListedWithFormulasAndChoicesUndo learnAddsAStyleThatUndoRemoves
+  compareDrawsOneCurvePerAlgorithm dockExplainsMissingExamplesOrFeatures
+  plotDrawsEveryCurveInItsColour)
+target_compile_definitions(styleirl_studio_learning_dock_tests PRIVATE
+  STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Drive mode and recording (issue 18): keyboard, virtual gamepad, input script, unplug, and a
 # child studio killed mid-recording and recovered.

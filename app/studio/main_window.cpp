@@ -13,6 +13,7 @@
 #include "app/studio/environments_dock.h"
 #include "app/studio/examples_dock.h"
 #include "app/studio/inspector_dock.h"
+#include "app/studio/learning_dock.h"
 #include "app/studio/log_dock.h"
 #include "app/studio/main_window_actions.h"
 #include "app/studio/motion_controller.h"
@@ -100,6 +101,8 @@ void MainWindow::create_docks() {
   addDockWidget(Qt::RightDockWidgetArea, clips_dock_);
   addDockWidget(Qt::RightDockWidgetArea, inspector_dock_);
   tabifyDockWidget(inspector_dock_, undo_dock_);
+  learning_dock_ = new LearningDock(this);
+  tabifyDockWidget(undo_dock_, learning_dock_);
   inspector_dock_->raise();
   addDockWidget(Qt::BottomDockWidgetArea, log_dock_);
   resizeDocks({environments_dock_, clips_dock_}, {260, 400}, Qt::Horizontal);
@@ -134,11 +137,13 @@ void MainWindow::set_document(std::unique_ptr<ProjectDocument> doc) {
   examples_dock_->show_items(d->data().examples);
   styles_dock_->show_items(d->data().styles);
   bind_preview(d);
+  learning_dock_->set_document(d);
   actions_->bind_undo(d->undo_stack());
   connect(d, &ProjectDocument::modified_changed, this, &MainWindow::update_title);
   connect(d, &ProjectDocument::file_path_changed, this, &MainWindow::update_title);
   connect(d, &ProjectDocument::section_changed, this, [this, d](Section s) {
-    if (s == Section::examples) examples_dock_->show_items(d->data().examples);
+    SectionDock* docks[] = {environments_dock_, examples_dock_, styles_dock_};
+    docks[static_cast<int>(s)]->show_items(d->data().section(s));
   });
   connect(d, &ProjectDocument::settings_changed, this, [this](const ProjectSettings& s) {
     const bool wander_changed =

@@ -87,13 +87,9 @@ void MainWindow::bind_preview(ProjectDocument* doc) {
   preview_dock_->set_document(doc);
   blend_dock_->set_document(doc);
   motion_->set_wander_enabled(doc->data().styles.isEmpty());
-  connect(doc, &ProjectDocument::section_changed, this, [this, doc](Section s) {
-    if (s == Section::styles) {
-      styles_dock_->show_items(doc->data().styles);
-      preview_dock_->refresh_styles();
-    } else if (s == Section::examples) {
-      examples_dock_->show_items(doc->data().examples);
-    }
+  // The section docks themselves are refreshed by set_document's connection.
+  connect(doc, &ProjectDocument::section_changed, this, [this](Section s) {
+    if (s == Section::styles) preview_dock_->refresh_styles();
   });
 }
 
