@@ -26,7 +26,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Qhull REQUIRED)  # reentrant C API (Qhull::qhull_r), used by core/learn
-# render/ (QtGui, QtOpenGL) and app/studio (QtWidgets); QtTest for the studio's tests.
+# QtCore for app/project (the project file, read by the CLI and the studio); render/ (QtGui,
+# QtOpenGL) and app/studio (QtWidgets); QtTest for the studio's tests.
+find_package(Qt6 REQUIRED COMPONENTS Core)
 if(STYLEIRL_STUDIO)
   find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test)
 endif()

@@ -1,3 +1,5 @@
+# The project file (QtCore only), linked by the CLI and the studio.
+add_subdirectory(project)
 add_subdirectory(cli)
 add_subdirectory(import_helper)
 

@@ -16,7 +16,7 @@ add_library(styleirl_cli STATIC
   demo_command.cpp
   example_command.cpp
 )
-target_link_libraries(styleirl_cli PUBLIC styleirl_core)
+target_link_libraries(styleirl_cli PUBLIC styleirl_core styleirl_project)
 target_compile_definitions(styleirl_cli PRIVATE STYLEIRL_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
                            STYLEIRL_VERSION="${PROJECT_VERSION}")
 styleirl_warnings(styleirl_cli)

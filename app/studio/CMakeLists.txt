@@ -18,9 +18,7 @@ add_library(styleirl_studio_lib STATIC
   playback.cpp
   playback_bar.cpp
   playback_clock.cpp
-  project_data.cpp
   project_document.cpp
-  project_file.cpp
   section_dock.cpp
   studio_app.cpp
   studio_log.cpp
@@ -32,7 +30,7 @@ add_library(styleirl_studio_lib STATIC
   wander_path.cpp
 )
 set_target_properties(styleirl_studio_lib PROPERTIES AUTOMOC ON)
-target_link_libraries(styleirl_studio_lib PUBLIC styleirl_core styleirl_render_gl
+target_link_libraries(styleirl_studio_lib PUBLIC styleirl_core styleirl_project styleirl_render_gl
                       Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 target_compile_definitions(styleirl_studio_lib PRIVATE
   STYLEIRL_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -4,7 +4,7 @@
 
 #include <QUndoCommand>
 
-#include "app/studio/project_data.h"
+#include "app/project/project_data.h"
 
 namespace styleirl::studio {
 

@@ -9,7 +9,7 @@
 #include <QVector>
 
 #include "app/studio/loaded_motion.h"
-#include "app/studio/project_data.h"
+#include "app/project/project_data.h"
 
 namespace styleirl::studio {
 

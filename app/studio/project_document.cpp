@@ -2,7 +2,7 @@
 
 #include <QFileInfo>
 
-#include "app/studio/project_file.h"
+#include "app/project/project_file.h"
 
 namespace styleirl::studio {
 

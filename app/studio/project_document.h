@@ -14,7 +14,7 @@
 #include <QObject>
 #include <QUndoStack>
 
-#include "app/studio/project_data.h"
+#include "app/project/project_data.h"
 
 namespace styleirl::studio {
 

@@ -6,7 +6,7 @@
 
 #include <QDockWidget>
 
-#include "app/studio/project_data.h"
+#include "app/project/project_data.h"
 
 class QListWidget;
 

@@ -9,7 +9,7 @@
 #include <QJsonArray>
 #include <QTemporaryDir>
 
-#include "app/studio/project_file.h"
+#include "app/project/project_file.h"
 
 using namespace styleirl::studio;
 

@@ -33,7 +33,7 @@
 #include "app/studio/motion_controller.h"
 #include "app/studio/playback.h"
 #include "app/studio/playback_bar.h"
-#include "app/studio/project_file.h"
+#include "app/project/project_file.h"
 #include "app/studio/studio_app.h"
 #include "app/studio/studio_log.h"
 #include "app/studio/studio_paths.h"

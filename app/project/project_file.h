@@ -8,7 +8,7 @@
 #include <QByteArray>
 #include <QString>
 
-#include "app/studio/project_data.h"
+#include "app/project/project_data.h"
 
 namespace styleirl::studio {
 

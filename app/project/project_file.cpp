@@ -1,4 +1,4 @@
-#include "app/studio/project_file.h"
+#include "app/project/project_file.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "app/studio/project_data.h"
+#include "app/project/project_data.h"
 
 namespace styleirl::studio {
 
