@@ -1,7 +1,8 @@
 #!/bin/sh
 # Checks the layers: every #include "core/..." in a core module names a module that module's
 # CMake target links (core/CMakeLists.txt), render/ includes no app/ header, and core/ includes
-# no Qt or OpenGL header.
+# no Qt or OpenGL header; app/project (the project file, QtCore only) uses core, never render/,
+# app/studio, app/cli or a Qt GUI module.
 #
 #   layering_check.sh SOURCE_DIR
 #
@@ -35,7 +36,7 @@ module_of() {  # core/motion/io/x.cpp -> motion/io; core/solve/x.h -> solve
   esac
 }
 
-files=$(find core render -type f \( -name '*.h' -o -name '*.cpp' \) 2>/dev/null | sort)
+files=$(find core render app/project -type f \( -name '*.h' -o -name '*.cpp' \) 2>/dev/null | sort)
 [ -n "$files" ] || { echo "layering check: no sources under $src/core"; exit 2; }
 bad=0
 count=0
@@ -67,6 +68,11 @@ for f in $files; do
       ;;
     render/*)
       grep -n '^#include "app/' "$f" | sed "s|^|$f:|" | grep . && bad=1
+      ;;
+    app/project/*)
+      grep -n '^#include "\(render\|app/studio\|app/cli\)/' "$f" | sed "s|^|$f:|" | grep . && bad=1
+      grep -n '^#include <\(QtGui\|QtWidgets\|QtOpenGL\|QGui\|QWidget\|QApplication\|QImage\|QPainter\|QColor\|QOpenGL\)' "$f" |
+        sed "s|^\([0-9]*\):|$f:\1: app/project is QtCore only: |" | grep . && bad=1
       ;;
   esac
 done
