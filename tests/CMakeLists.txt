@@ -160,6 +160,17 @@ styleirl_warnings(styleirl_scenario_cli_tests)
 catch_discover_tests(styleirl_scenario_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS cli)
 # End of scenarios.
 
+# Projects and exports: the `project`, `export`, `controller` and `bench blend` commands on
+# projects the tests write, run in-process.
+add_executable(styleirl_project_cli_tests cli/project_cli_test.cpp)
+target_link_libraries(styleirl_project_cli_tests PRIVATE styleirl_cli styleirl_catch_main
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(styleirl_project_cli_tests PRIVATE
+  STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+styleirl_warnings(styleirl_project_cli_tests)
+catch_discover_tests(styleirl_project_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS cli)
+# End of projects and exports.
+
 # Formatting: every C++ source under app/, core/, render/ and tests/ matches .clang-format.
 find_program(STYLEIRL_CLANG_FORMAT NAMES clang-format clang-format-14)
 add_test(NAME "style: sources match .clang-format"

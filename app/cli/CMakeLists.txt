@@ -57,3 +57,9 @@ target_sources(styleirl_cli PRIVATE
 )
 target_link_libraries(styleirl_cli PRIVATE nlohmann_json::nlohmann_json)
 # End of scenarios.
+
+# Projects and exports: the `project`, `export`, `controller` and `bench blend` commands.
+target_sources(styleirl_cli PRIVATE
+  project_command.cpp
+)
+# End of projects and exports.

@@ -128,6 +128,17 @@ const std::vector<Command>& commands() {
        "remake the bundled styles' examples with their scripted controllers and learn their "
        "weights (default: assets/styles/)",
        run_scenario_examples},
+      // Projects and exports.
+      {{"project", "info"},
+       "project info FILE.styleirl",
+       "the project's environments, examples (steps, whether each replays) and styles (one "
+       "JSON line)",
+       run_project_info},
+      {{"project", "check"},
+       "project check FILE.styleirl",
+       "validate a project: every environment builds, every example replays, every style fits "
+       "its scenario (exit 1 naming the first item that does not)",
+       run_project_check},
   };
   return list;
 }

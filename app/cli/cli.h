@@ -40,4 +40,9 @@ Status run_scenario_build(const std::vector<std::string>& args, std::ostream& ou
 Status run_scenario_play(const std::vector<std::string>& args, std::ostream& out);
 Status run_scenario_examples(const std::vector<std::string>& args, std::ostream& out);
 
+// Projects and exports: project_command.cpp, export_command.cpp, controller_command.cpp,
+// bench_blend_command.cpp.
+Status run_project_info(const std::vector<std::string>& args, std::ostream& out);
+Status run_project_check(const std::vector<std::string>& args, std::ostream& out);
+
 }  // namespace styleirl::cli

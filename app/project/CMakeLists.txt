@@ -4,6 +4,8 @@
 add_library(styleirl_project STATIC
   project_data.cpp
   project_file.cpp
+  project_contents.cpp
+  project_inspection.cpp
 )
 target_link_libraries(styleirl_project PUBLIC styleirl_core Qt6::Core)
 styleirl_warnings(styleirl_project)
