@@ -5,7 +5,7 @@
 #   util <- mdp <- solve <- learn
 #   util <- motion_base <- motion_io <- motion_graph
 #           motion_base <- motion_playback;  motion_io <- motion_generator
-#   motion_graph, motion_playback, solve <- scenario
+#   motion_graph, motion_playback, solve <- scenario <- export
 #
 # tests/style/layering_check.sh fails the test suite when a source includes a header of a module
 # its target does not link. styleirl_core is the whole of core, for the programs and tests.
@@ -58,7 +58,7 @@ styleirl_core_module(styleirl_motion_base
 styleirl_core_module(styleirl_motion_io
   SOURCES motion/io/bvh_check.cpp motion/io/format_check.cpp motion/io/gltf_check.cpp
           motion/io/fbx_check.cpp motion/io/motion_import.cpp motion/io/normalize.cpp
-          motion/io/bvh_writer.cpp
+          motion/io/bvh_writer.cpp motion/io/gltf_writer.cpp
   DEPS styleirl_motion_base
   PRIVATE_DEPS assimp::assimp nlohmann_json::nlohmann_json)
 
@@ -90,6 +90,12 @@ styleirl_core_module(styleirl_scenario
   DEPS styleirl_solve styleirl_motion_graph styleirl_motion_playback
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
+# Exports a game or a tool takes without the learner: a style's weights, a controller.
+styleirl_core_module(styleirl_export
+  SOURCES export/style_weights.cpp export/controller_file.cpp export/controller_reader.cpp
+  DEPS styleirl_scenario
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+
 add_library(styleirl_core INTERFACE)
 target_link_libraries(styleirl_core INTERFACE styleirl_util styleirl_mdp styleirl_solve
-                      styleirl_learn styleirl_motion styleirl_scenario)
+                      styleirl_learn styleirl_motion styleirl_scenario styleirl_export)

@@ -162,7 +162,7 @@ catch_discover_tests(styleirl_scenario_cli_tests TEST_PREFIX "cli: " PROPERTIES 
 
 # Projects and exports: the `project`, `export`, `controller` and `bench blend` commands on
 # projects the tests write, run in-process.
-add_executable(styleirl_project_cli_tests cli/project_cli_test.cpp)
+add_executable(styleirl_project_cli_tests cli/project_cli_test.cpp cli/export_cli_test.cpp)
 target_link_libraries(styleirl_project_cli_tests PRIVATE styleirl_cli styleirl_catch_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(styleirl_project_cli_tests PRIVATE

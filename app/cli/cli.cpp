@@ -139,6 +139,26 @@ const std::vector<Command>& commands() {
        "validate a project: every environment builds, every example replays, every style fits "
        "its scenario (exit 1 naming the first item that does not)",
        run_project_check},
+      {{"export", "weights"},
+       "export weights --project FILE --style NAME [--environment NAME] --out FILE.json",
+       "a style's reward weights with the features' names and formulas, priority, gamma and "
+       "what it was learned from (styleirl-style-weights/1)",
+       run_export_weights},
+      {{"export", "controller"},
+       "export controller --project FILE --style NAME [--environment NAME] --out FILE.json",
+       "the style's policy in an environment with its state encoding, clips and environment, "
+       "for a game to run without the learner (styleirl-controller/1)",
+       run_export_controller},
+      {{"export", "motion"},
+       "export motion --project FILE --style NAME [--environment NAME] [--start I] [--steps N] "
+       "--out FILE.bvh|.gltf|.glb",
+       "the style's controller rolled out and baked into one take, written as BVH or glTF",
+       run_export_motion},
+      {{"controller", "run"},
+       "controller run --controller FILE [--start I] [--steps N]",
+       "follow an exported controller from a start using the file alone: clips and path (one "
+       "JSON line)",
+       run_controller_run},
   };
   return list;
 }

@@ -44,5 +44,9 @@ Status run_scenario_examples(const std::vector<std::string>& args, std::ostream&
 // bench_blend_command.cpp.
 Status run_project_info(const std::vector<std::string>& args, std::ostream& out);
 Status run_project_check(const std::vector<std::string>& args, std::ostream& out);
+Status run_export_weights(const std::vector<std::string>& args, std::ostream& out);
+Status run_export_controller(const std::vector<std::string>& args, std::ostream& out);
+Status run_export_motion(const std::vector<std::string>& args, std::ostream& out);
+Status run_controller_run(const std::vector<std::string>& args, std::ostream& out);
 
 }  // namespace styleirl::cli

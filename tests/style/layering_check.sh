@@ -25,6 +25,7 @@ allowed() {
     motion/playback) echo "motion/playback motion/base util" ;;
     motion/generator) echo "motion/generator motion/io motion/base util" ;;
     scenario) echo "scenario motion/graph motion/playback motion/io motion/base solve mdp util" ;;
+    export) echo "export scenario motion/graph motion/playback motion/io motion/base solve mdp util" ;;
     *) echo "" ;;
   esac
 }
