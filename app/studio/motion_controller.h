@@ -8,8 +8,8 @@
 #include <QThread>
 #include <QVector>
 
-#include "app/studio/loaded_motion.h"
 #include "app/project/project_data.h"
+#include "app/studio/loaded_motion.h"
 
 namespace styleirl::studio {
 

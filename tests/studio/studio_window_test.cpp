@@ -28,6 +28,7 @@
 
 #include <Eigen/Geometry>
 
+#include "app/project/project_file.h"
 #include "app/studio/clip_browser_dock.h"
 #include "app/studio/help_dialogs.h"
 #include "app/studio/inspector_dock.h"
@@ -35,7 +36,6 @@
 #include "app/studio/motion_controller.h"
 #include "app/studio/playback.h"
 #include "app/studio/playback_bar.h"
-#include "app/project/project_file.h"
 #include "app/studio/studio_app.h"
 #include "app/studio/studio_log.h"
 #include "app/studio/studio_paths.h"
