@@ -64,5 +64,6 @@ target_sources(styleirl_cli PRIVATE
   project_inputs.cpp
   export_command.cpp
   controller_command.cpp
+  bench_blend_command.cpp
 )
 # End of projects and exports.

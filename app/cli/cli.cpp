@@ -159,6 +159,12 @@ const std::vector<Command>& commands() {
        "follow an exported controller from a start using the file alone: clips and path (one "
        "JSON line)",
        run_controller_run},
+      {{"bench", "blend"},
+       "bench blend --environment FILE [--styles FILE,FILE,...] [--motions DIR...] [--sweep N] "
+       "[--cold]",
+       "warm re-solves of a blend over a sweep of slider values on a scenario's MDP: "
+       "resolve_seconds_p50 and _max (one JSON line)",
+       run_bench_blend},
   };
   return list;
 }

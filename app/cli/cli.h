@@ -48,5 +48,6 @@ Status run_export_weights(const std::vector<std::string>& args, std::ostream& ou
 Status run_export_controller(const std::vector<std::string>& args, std::ostream& out);
 Status run_export_motion(const std::vector<std::string>& args, std::ostream& out);
 Status run_controller_run(const std::vector<std::string>& args, std::ostream& out);
+Status run_bench_blend(const std::vector<std::string>& args, std::ostream& out);
 
 }  // namespace styleirl::cli

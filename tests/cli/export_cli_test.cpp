@@ -211,3 +211,34 @@ TEST_CASE("export commands: errors name the option or the item", "[export]") {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_CASE("bench blend: a sweep of warm re-solves, one JSON line", "[export]") {
+  testing::TempDir dir;
+  const std::string env = dir.file("small_map.json");
+  REQUIRE(save_environment(testing::small_map(), env).ok());
+  const std::string a = dir.write("a.json", R"({"weights": [-1, 20, 0, 0, 0, -1, -0.2, 0]})");
+  const std::string b = dir.write("b.json", R"({"weights": [-1, 20, 2, 0, 1, 0, 0, 0]})");
+  CliRun r =
+      run_cli({"bench", "blend", "--environment", env, "--styles", a + "," + b, "--sweep", "4"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const std::vector<json> lines = testing::json_lines(r.out);
+  REQUIRE(lines.size() == 1);
+  const json& j = lines[0];
+  CHECK(j["states"] == testing::small_map_mdp()->mdp().num_states());
+  CHECK(j["resolves"] == 9);  // two sliders, 5 values each, the first solved cold
+  CHECK(j["resolve_seconds_p50"].get<double>() > 0);
+  CHECK(j["resolve_seconds_max"].get<double>() >= j["resolve_seconds_p50"].get<double>());
+  CHECK(j["policy_changes"].get<int>() > 0);  // the jumping style takes over on the way
+  r = run_cli({"bench", "blend", "--environment", env, "--styles", a});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("--styles: name at least two style files"));
+  const std::string bad = dir.write("bad.json", R"({"weights": [1, 2]})");
+  r = run_cli({"bench", "blend", "--environment", env, "--styles", a + "," + bad});
+  CHECK(r.code == 1);
+  CHECK_THAT(r.err, Catch::Contains("bad.json: 2 weights for 8 features"));
+}
+
+}  // namespace
