@@ -61,7 +61,6 @@ target_link_libraries(styleirl_cli PRIVATE nlohmann_json::nlohmann_json)
 # Projects and exports: the `project`, `export`, `controller` and `bench blend` commands.
 target_sources(styleirl_cli PRIVATE
   project_command.cpp
-  project_inputs.cpp
   export_command.cpp
   controller_command.cpp
   bench_blend_command.cpp

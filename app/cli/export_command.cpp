@@ -10,25 +10,24 @@
 
 #include <filesystem>
 
+#include <QString>
+
 #include "app/cli/cli.h"
 #include "app/cli/json_output.h"
-#include "app/cli/project_inputs.h"
-#include "app/cli/scenario_options.h"
-#include "core/export/controller_file.h"
-#include "core/motion/io/bvh_writer.h"
-#include "core/motion/io/gltf_writer.h"
-#include "core/solve/rollout.h"
+#include "app/cli/options.h"
+#include "app/project/project_exports.h"
+#include "app/project/project_file.h"
 
 namespace styleirl::cli {
 
 namespace {
 
 struct Prepared {
-  ProjectInputs in;
-  std::shared_ptr<const ScenarioMdp> mdp;
+  studio::ExportSource source;
   std::string out;
 };
 
+// --project, --style, --environment and --out (required), plus the options in more.
 Result<Prepared> prepare(const std::vector<std::string>& args, const std::set<std::string>& more,
                          Options& o) {
   std::set<std::string> valued = {"project", "style", "environment", "out"};
@@ -38,17 +37,18 @@ Result<Prepared> prepare(const std::vector<std::string>& args, const std::set<st
   o = std::move(*parsed);
   Result<std::string> out = o.required("out");
   if (!out) return Error{out.error()};
-  Result<ProjectInputs> in = read_project_inputs(o);
-  if (!in) return Error{in.error()};
-  Result<std::shared_ptr<const ScenarioMdp>> mdp = style_environment(*in, o);
-  if (!mdp) return Error{mdp.error()};
-  return Prepared{std::move(*in), *mdp, *out};
-}
-
-Result<Solution> solve_style(const Prepared& p) {
-  Result<SolveParams> params = style_solve_params(p.in.style, *p.mdp);
-  if (!params) return Error{params.error()};
-  return solve(p.mdp->mdp(), p.in.style.weights, *params);
+  Result<std::string> project = o.required("project");
+  if (!project) return Error{project.error()};
+  Result<std::string> style = o.required("style");
+  if (!style) return Error{style.error()};
+  Result<std::optional<std::string>> env = o.single("environment");
+  if (!env) return Error{env.error()};
+  studio::ProjectRead read = studio::read_project(QString::fromStdString(*project));
+  if (!read.ok) return Error{read.error.toStdString()};
+  Result<studio::ExportSource> source =
+      studio::prepare_export(read.data, *style, env->value_or(""));
+  if (!source) return Error{*project + ": " + source.error()};
+  return Prepared{std::move(*source), *out};
 }
 
 }  // namespace
@@ -57,9 +57,8 @@ Status run_export_weights(const std::vector<std::string>& args, std::ostream& ou
   Options o;
   Result<Prepared> p = prepare(args, {}, o);
   if (!p) return Error{p.error()};
-  Result<StyleWeights> w = style_weights(p->in, *p->mdp);
+  Result<StyleWeights> w = studio::export_weights(p->source, p->out);
   if (!w) return Error{w.error()};
-  if (Status s = save_style_weights(*w, p->out); !s) return s;
   out << "{\"style\": " << json_string(w->style)
       << ", \"scenario\": " << json_string(scenario_kind_name(w->scenario))
       << ", \"features\": " << w->features.size() << ", \"gamma\": " << json_number(w->gamma)
@@ -71,49 +70,45 @@ Status run_export_controller(const std::vector<std::string>& args, std::ostream&
   Options o;
   Result<Prepared> p = prepare(args, {}, o);
   if (!p) return Error{p.error()};
-  Result<Solution> solved = solve_style(*p);
-  if (!solved) return Error{solved.error()};
-  const Controller c =
-      make_controller(*p->mdp, solved->policy, p->in.style.weights, p->in.style.name);
-  if (Status s = save_controller(c, p->out); !s) return s;
+  Result<Controller> c = studio::export_controller(p->source, p->out);
+  if (!c) return Error{c.error()};
   std::error_code ec;
   const auto bytes = std::filesystem::file_size(p->out, ec);
-  out << "{\"style\": " << json_string(c.style)
-      << ", \"environment\": " << json_string(c.environment.name)
-      << ", \"states\": " << c.states.size() << ", \"clips\": " << c.clips.size()
-      << ", \"landings\": " << c.landings.size() << ", \"starts\": " << c.starts.size()
+  out << "{\"style\": " << json_string(c->style)
+      << ", \"environment\": " << json_string(c->environment.name)
+      << ", \"states\": " << c->states.size() << ", \"clips\": " << c->clips.size()
+      << ", \"landings\": " << c->landings.size() << ", \"starts\": " << c->starts.size()
       << ", \"bytes\": " << (ec ? 0 : bytes) << ", \"out\": " << json_string(p->out) << "}\n";
   return {};
 }
 
 Status run_export_motion(const std::vector<std::string>& args, std::ostream& out) {
   Options o;
+  // The extension is usage, found before the project is read.
+  Result<Options> early =
+      Options::parse(args, {"project", "style", "environment", "out", "start", "steps"});
+  if (early && early->has("out")) {
+    Result<std::optional<std::string>> file = early->single("out");
+    const std::string ext =
+        file ? std::filesystem::path(file->value_or("")).extension().string() : ".bvh";
+    if (ext != ".bvh" && ext != ".gltf" && ext != ".glb") {
+      return usage_error("--out: name a .bvh, .gltf or .glb file");
+    }
+  }
   Result<Prepared> p = prepare(args, {"start", "steps"}, o);
   if (!p) return Error{p.error()};
-  const std::string ext = std::filesystem::path(p->out).extension().string();
-  if (ext != ".bvh" && ext != ".gltf" && ext != ".glb") {
-    return usage_error("--out: name a .bvh, .gltf or .glb file");
-  }
-  const ScenarioMdp& m = *p->mdp;
-  const int64_t starts = static_cast<int64_t>(m.mdp().start_states().size());
+  const int64_t starts = static_cast<int64_t>(p->source.mdp->mdp().start_states().size());
   Result<int64_t> start = o.integer("start", 0, 0, starts - 1);
   if (!start) return Error{start.error()};
   Result<int64_t> steps = o.integer("steps", 40, 1, 100000);
   if (!steps) return Error{steps.error()};
-  Result<Solution> solved = solve_style(*p);
-  if (!solved) return Error{solved.error()};
-  const StateId s0 = m.mdp().start_states()[static_cast<size_t>(*start)];
-  const Trajectory t = record_policy(m.mdp(), solved->policy, s0, static_cast<int>(*steps));
-  Result<ClipPath> path = m.play(t);
-  if (!path) return Error{path.error()};
-  Motion take = path->motion();
-  take.source = p->out;
-  const Status saved = ext == ".bvh" ? save_bvh(take, p->out) : save_gltf(take, p->out);
-  if (!saved) return saved;
-  out << "{\"style\": " << json_string(p->in.style.name)
-      << ", \"environment\": " << json_string(m.environment().name) << ", \"start\": " << *start
-      << ", \"clips\": " << path->num_clips() << ", \"frames\": " << path->num_frames()
-      << ", \"seconds\": " << json_number(path->seconds()) << ", \"out\": " << json_string(p->out)
+  Result<studio::MotionExport> m =
+      studio::export_motion(p->source, static_cast<int>(*start), static_cast<int>(*steps), p->out);
+  if (!m) return Error{m.error()};
+  out << "{\"style\": " << json_string(p->source.style.name)
+      << ", \"environment\": " << json_string(p->source.mdp->environment().name)
+      << ", \"start\": " << *start << ", \"clips\": " << m->clips << ", \"frames\": " << m->frames
+      << ", \"seconds\": " << json_number(m->seconds) << ", \"out\": " << json_string(p->out)
       << "}\n";
   return {};
 }

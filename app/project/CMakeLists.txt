@@ -6,6 +6,7 @@ add_library(styleirl_project STATIC
   project_file.cpp
   project_contents.cpp
   project_inspection.cpp
+  project_exports.cpp
 )
 target_link_libraries(styleirl_project PUBLIC styleirl_core Qt6::Core)
 styleirl_warnings(styleirl_project)

@@ -188,7 +188,7 @@ TEST_CASE("export commands: errors name the option or the item", "[export]") {
   CliRun r = run_cli(
       {"export", "weights", "--project", project, "--style", "glee", "--out", dir.file("w.json")});
   CHECK(r.code == 1);
-  CHECK_THAT(r.err, Contains("--style: the project has no style called 'glee' (it has: goal)"));
+  CHECK_THAT(r.err, Contains("the project has no style called 'glee' (it has: goal)"));
   r = run_cli({"export", "controller", "--project", project, "--style", "goal", "--environment",
                "Nowhere", "--out", dir.file("c.json")});
   CHECK(r.code == 1);
