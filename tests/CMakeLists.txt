@@ -253,6 +253,11 @@ studio_gui_tests(styleirl_studio_window_tests studio/studio_window_test.cpp
 studio_gui_tests(styleirl_studio_project_tests studio/studio_project_test.cpp
   saveAndReopenLoseNothing corruptFileGivesAMessageAndLosesNothing aMissingMotionLibraryIsNamed
   aLockedProjectIsRefused unsavedChangesAreAskedAbout)
+studio_gui_tests(styleirl_studio_export_tests studio/export_menu_test.cpp
+  exportsAControllerOffTheUiThread exportsWeights aBadRequestIsNamed)
+target_link_libraries(styleirl_studio_export_tests PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(styleirl_studio_export_tests PRIVATE
+  STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The binary: --screenshot writes a picture and exits 0; a bad option exits 2 naming it.
 add_test(NAME "studio: binary takes a screenshot"

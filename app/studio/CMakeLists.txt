@@ -7,6 +7,7 @@ add_library(styleirl_studio_lib STATIC
   environment_shapes.cpp
   environments_dock.cpp
   examples_dock.cpp
+  export_menu.cpp
   help_dialogs.cpp
   inspector_dock.cpp
   log_dock.cpp

@@ -7,6 +7,7 @@
 #include "app/studio/clip_browser_dock.h"
 #include "app/studio/environments_dock.h"
 #include "app/studio/examples_dock.h"
+#include "app/studio/export_menu.h"
 #include "app/studio/help_dialogs.h"
 #include "app/studio/inspector_dock.h"
 #include "app/studio/log_dock.h"
@@ -89,6 +90,8 @@ void MainWindow::create_menus() {
   file->addAction(a.open_demo);
   file->addSeparator();
   file->addActions({a.save, a.save_as});
+  file->addMenu(new ExportMenu(
+      this, [this] { return document()->data(); }, log_));
   file->addSeparator();
   file->addAction(a.quit);
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
