@@ -124,7 +124,7 @@ TEST_CASE("bad command lines get one clear line and a non-zero exit", "[cli]") {
       {{"motion"}, 2, "styleirl motion: name a subcommand (info, graph, starter, bench, play"},
       {{"motion", "--units", "m"}, 2, "styleirl motion: name a subcommand"},
       {{"motion", "frob"}, 2, "styleirl motion: unknown subcommand 'frob' (info, graph,"},
-      {{"bench"}, 2, "styleirl bench: name a subcommand (solve, load, learn, grid)"},
+      {{"bench"}, 2, "styleirl bench: name a subcommand (solve, load, learn, grid, blend)"},
       {{"solve", "--mdp", kMdp, "--weights", "1e308,1e308,1e308"},
        1,
        "--weights: the value of state 0 overflows a double"},
