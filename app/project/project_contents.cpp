@@ -94,13 +94,26 @@ Result<ProjectStyle> read_style(const ProjectItem& item, std::vector<std::string
     if (!list) return Error{list.error()};
     *out = std::move(*list);
   }
+  // The studio's learner writes where a style came from as "learned_from": {"algorithm",
+  // "environments", "examples"}; it stands in for "trained_on" and "examples".
+  const QJsonValue from = o.value(QLatin1String("learned_from"));
+  if (!from.isUndefined()) {
+    if (!from.isObject()) return Error{who + ": \"learned_from\" must be an object"};
+    const std::string inner = who + ": learned_from";
+    for (auto [key, out] :
+         {std::pair{"environments", &st.trained_on}, std::pair{"examples", &st.examples}}) {
+      Result<std::vector<std::string>> list = strings(from.toObject(), key, inner);
+      if (!list) return Error{list.error()};
+      if (out->empty()) *out = std::move(*list);
+    }
+  }
   if (!st.features.empty() && st.features.size() != st.weights.size()) {
     return Error{who + ": " + std::to_string(st.weights.size()) + " weights for " +
                  std::to_string(st.features.size()) + " features"};
   }
   const std::set<std::string> known = {
-      "name",       "format",   "scenario", "style",      "features",    "weights",    "priority",
-      "trained_on", "examples", "distance", "iterations", "description", "learned_by", "gamma"};
+      "name",       "format",   "scenario", "style",      "features",    "weights",      "priority",
+      "trained_on", "examples", "distance", "iterations", "description", "learned_from", "gamma"};
   for (const QString& key : o.keys()) {
     if (!known.count(key.toStdString())) {
       warnings.push_back(who + ": unknown key \"" + key.toStdString() + "\" (ignored)");

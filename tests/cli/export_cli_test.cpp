@@ -55,6 +55,29 @@ TEST_CASE("export weights: features with formulas, weights, priority, gamma, sou
              Catch::Contains("\"priority\" must name every feature once"));
 }
 
+TEST_CASE("export weights: where the style came from, as the studio's learner writes it",
+          "[export]") {
+  testing::TempDir dir;
+  json p = testing::project_json();
+  p["styles"][0].erase("trained_on");
+  p["styles"][0].erase("examples");
+  p["styles"][0]["learned_from"] = {
+      {"algorithm", "convex"}, {"environments", {"small_map"}}, {"examples", {"to the goal 1"}}};
+  const std::string file = dir.file("w.json");
+  const CliRun r = run_cli({"export", "weights", "--project", testing::write_project(dir, p),
+                            "--style", "goal", "--out", file});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  Result<StyleWeights> w = parse_style_weights(testing::read_file(file), file);
+  REQUIRE(w.ok());
+  CHECK(w->environments == std::vector<std::string>{"small_map"});
+  CHECK(w->examples == std::vector<std::string>{"to the goal 1"});
+  p["styles"][0]["learned_from"] = 3;
+  const CliRun bad = run_cli({"project", "check", testing::write_project(dir, p, "bad.styleirl")});
+  CHECK(bad.code == 1);
+  CHECK_THAT(bad.err, Catch::Contains("style 'goal': \"learned_from\" must be an object"));
+}
+
 TEST_CASE("export controller: the file alone replays the solver's path from every start",
           "[export]") {
   testing::TempDir dir;
