@@ -164,6 +164,17 @@ styleirl_warnings(styleirl_scenario_cli_tests)
 catch_discover_tests(styleirl_scenario_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS cli)
 # End of scenarios.
 
+# Projects and exports: the `project`, `export`, `controller` and `bench blend` commands on
+# projects the tests write, run in-process.
+add_executable(styleirl_project_cli_tests cli/project_cli_test.cpp cli/export_cli_test.cpp)
+target_link_libraries(styleirl_project_cli_tests PRIVATE styleirl_cli styleirl_catch_main
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(styleirl_project_cli_tests PRIVATE
+  STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+styleirl_warnings(styleirl_project_cli_tests)
+catch_discover_tests(styleirl_project_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS cli)
+# End of projects and exports.
+
 # Formatting: every C++ source under app/, core/, render/ and tests/ matches .clang-format.
 find_program(STYLEIRL_CLANG_FORMAT NAMES clang-format clang-format-14)
 add_test(NAME "style: sources match .clang-format"
@@ -261,6 +272,11 @@ studio_gui_tests(styleirl_studio_learning_dock_tests studio/learning_dock_test.c
   compareDrawsOneCurvePerAlgorithm dockExplainsMissingExamplesOrFeatures
   plotDrawsEveryCurveInItsColour)
 target_compile_definitions(styleirl_studio_learning_dock_tests PRIVATE
+  STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+studio_gui_tests(styleirl_studio_export_tests studio/export_menu_test.cpp
+  exportsAControllerOffTheUiThread exportsWeights aBadRequestIsNamed)
+target_link_libraries(styleirl_studio_export_tests PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(styleirl_studio_export_tests PRIVATE
   STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Drive mode and recording (issue 18): keyboard, virtual gamepad, input script, unplug, and a

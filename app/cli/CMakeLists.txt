@@ -16,7 +16,7 @@ add_library(styleirl_cli STATIC
   demo_command.cpp
   example_command.cpp
 )
-target_link_libraries(styleirl_cli PUBLIC styleirl_core)
+target_link_libraries(styleirl_cli PUBLIC styleirl_core styleirl_project)
 target_compile_definitions(styleirl_cli PRIVATE STYLEIRL_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
                            STYLEIRL_VERSION="${PROJECT_VERSION}")
 styleirl_warnings(styleirl_cli)
@@ -58,3 +58,12 @@ target_sources(styleirl_cli PRIVATE
 )
 target_link_libraries(styleirl_cli PRIVATE nlohmann_json::nlohmann_json)
 # End of scenarios.
+
+# Projects and exports: the `project`, `export`, `controller` and `bench blend` commands.
+target_sources(styleirl_cli PRIVATE
+  project_command.cpp
+  export_command.cpp
+  controller_command.cpp
+  bench_blend_command.cpp
+)
+# End of projects and exports.

@@ -135,6 +135,43 @@ const std::vector<Command>& commands() {
        "each bundled style (learned from its examples, or shipped with --shipped) on every "
        "environment it applies to: one JSON line of signature statistics each",
        run_scenario_evaluate},
+      // Projects and exports.
+      {{"project", "info"},
+       "project info FILE.styleirl",
+       "the project's environments, examples (steps, whether each replays) and styles (one "
+       "JSON line)",
+       run_project_info},
+      {{"project", "check"},
+       "project check FILE.styleirl",
+       "validate a project: every environment builds, every example replays, every style fits "
+       "its scenario (exit 1 naming the first item that does not)",
+       run_project_check},
+      {{"export", "weights"},
+       "export weights --project FILE --style NAME [--environment NAME] --out FILE.json",
+       "a style's reward weights with the features' names and formulas, priority, gamma and "
+       "what it was learned from (styleirl-style-weights/1)",
+       run_export_weights},
+      {{"export", "controller"},
+       "export controller --project FILE --style NAME [--environment NAME] --out FILE.json",
+       "the style's policy in an environment with its state encoding, clips and environment, "
+       "for a game to run without the learner (styleirl-controller/1)",
+       run_export_controller},
+      {{"export", "motion"},
+       "export motion --project FILE --style NAME [--environment NAME] [--start I] [--steps N] "
+       "--out FILE.bvh|.gltf|.glb",
+       "the style's controller rolled out and baked into one take, written as BVH or glTF",
+       run_export_motion},
+      {{"controller", "run"},
+       "controller run --controller FILE [--start I] [--steps N]",
+       "follow an exported controller from a start using the file alone: clips and path (one "
+       "JSON line)",
+       run_controller_run},
+      {{"bench", "blend"},
+       "bench blend --environment FILE [--styles FILE,FILE,...] [--motions DIR...] [--sweep N] "
+       "[--cold]",
+       "warm re-solves of a blend over a sweep of slider values on a scenario's MDP: "
+       "resolve_seconds_p50 and _max (one JSON line)",
+       run_bench_blend},
   };
   return list;
 }

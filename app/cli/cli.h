@@ -41,4 +41,14 @@ Status run_scenario_play(const std::vector<std::string>& args, std::ostream& out
 Status run_scenario_examples(const std::vector<std::string>& args, std::ostream& out);
 Status run_scenario_evaluate(const std::vector<std::string>& args, std::ostream& out);
 
+// Projects and exports: project_command.cpp, export_command.cpp, controller_command.cpp,
+// bench_blend_command.cpp.
+Status run_project_info(const std::vector<std::string>& args, std::ostream& out);
+Status run_project_check(const std::vector<std::string>& args, std::ostream& out);
+Status run_export_weights(const std::vector<std::string>& args, std::ostream& out);
+Status run_export_controller(const std::vector<std::string>& args, std::ostream& out);
+Status run_export_motion(const std::vector<std::string>& args, std::ostream& out);
+Status run_controller_run(const std::vector<std::string>& args, std::ostream& out);
+Status run_bench_blend(const std::vector<std::string>& args, std::ostream& out);
+
 }  // namespace styleirl::cli

@@ -2,13 +2,16 @@
 # library so the tests can drive it; styleirl-studio is main.cpp on top of it.
 add_library(styleirl_studio_lib STATIC
   add_item.cpp
+  add_style.cpp
   automation.cpp
   autosave.cpp
   blend_dock.cpp
   change_blend.cpp
+  change_learn_settings.cpp
   change_settings.cpp
   clip_browser_dock.cpp
   demo_project.cpp
+  distance_plot.cpp
   drive_controller.cpp
   drive_session.cpp
   drive_worker.cpp
@@ -17,8 +20,16 @@ add_library(styleirl_studio_lib STATIC
   environments_dock.cpp
   example_items.cpp
   examples_dock.cpp
+  export_menu.cpp
   help_dialogs.cpp
   inspector_dock.cpp
+  learn_controller.cpp
+  learn_inputs.cpp
+  learn_session.cpp
+  learn_settings.cpp
+  learn_worker.cpp
+  learning_dock.cpp
+  learning_dock_features.cpp
   log_dock.cpp
   main_window.cpp
   main_window_file.cpp
@@ -32,9 +43,7 @@ add_library(styleirl_studio_lib STATIC
   preview_controller.cpp
   preview_dock.cpp
   preview_overlays.cpp
-  project_data.cpp
   project_document.cpp
-  project_file.cpp
   recording.cpp
   recording_log.cpp
   scenario_items.cpp
@@ -48,19 +57,9 @@ add_library(styleirl_studio_lib STATIC
   undo_dock.cpp
   viewport_widget.cpp
   wander_path.cpp
-  add_style.cpp
-  change_learn_settings.cpp
-  distance_plot.cpp
-  learn_controller.cpp
-  learn_inputs.cpp
-  learn_session.cpp
-  learn_settings.cpp
-  learn_worker.cpp
-  learning_dock.cpp
-  learning_dock_features.cpp
 )
 set_target_properties(styleirl_studio_lib PROPERTIES AUTOMOC ON)
-target_link_libraries(styleirl_studio_lib PUBLIC styleirl_core styleirl_render_gl
+target_link_libraries(styleirl_studio_lib PUBLIC styleirl_core styleirl_project styleirl_render_gl
                       styleirl_studio_input
                       Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 target_compile_definitions(styleirl_studio_lib PRIVATE

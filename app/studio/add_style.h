@@ -8,7 +8,7 @@
 #include <QUndoCommand>
 
 #include "app/studio/learn_request.h"
-#include "app/studio/project_data.h"
+#include "app/project/project_data.h"
 
 namespace styleirl::studio {
 

@@ -8,7 +8,7 @@
 #include <QGuiApplication>
 
 #include "app/studio/project_document.h"
-#include "app/studio/project_file.h"
+#include "app/project/project_file.h"
 
 namespace styleirl::studio {
 

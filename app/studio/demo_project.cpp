@@ -10,7 +10,7 @@
 #include <QJsonDocument>
 #include <QSet>
 
-#include "app/studio/project_file.h"
+#include "app/project/project_file.h"
 #include "app/studio/studio_paths.h"
 #include "core/scenario/environment_json.h"
 #include "core/scenario/examples.h"

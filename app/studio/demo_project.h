@@ -7,7 +7,7 @@
 
 #include <QString>
 
-#include "app/studio/project_data.h"
+#include "app/project/project_data.h"
 
 namespace styleirl::studio {
 

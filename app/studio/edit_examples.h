@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "app/studio/project_data.h"
+#include "app/project/project_data.h"
 #include "core/scenario/scenario_mdp.h"
 
 namespace styleirl::studio {

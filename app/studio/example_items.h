@@ -8,7 +8,7 @@
 #include <QString>
 #include <QVector>
 
-#include "app/studio/project_data.h"
+#include "app/project/project_data.h"
 #include "core/scenario/examples.h"
 
 namespace styleirl::studio {

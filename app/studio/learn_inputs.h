@@ -15,7 +15,7 @@
 #include <QVector>
 
 #include "app/studio/learn_request.h"
-#include "app/studio/project_data.h"
+#include "app/project/project_data.h"
 #include "core/scenario/build_scenario.h"
 #include "core/scenario/environment_json.h"
 

@@ -8,8 +8,8 @@
 #include <QThread>
 #include <QVector>
 
+#include "app/project/project_data.h"
 #include "app/studio/loaded_motion.h"
-#include "app/studio/project_data.h"
 
 namespace styleirl::studio {
 

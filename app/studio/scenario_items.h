@@ -13,7 +13,7 @@
 #include <QString>
 
 #include "app/studio/environment_shapes.h"
-#include "app/studio/project_data.h"
+#include "app/project/project_data.h"
 #include "core/scenario/environment.h"
 #include "core/scenario/examples.h"
 #include "core/scenario/scenario_mdp.h"

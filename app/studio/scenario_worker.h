@@ -24,7 +24,7 @@
 #include <QVector>
 
 #include "app/studio/loaded_motion.h"
-#include "app/studio/project_data.h"
+#include "app/project/project_data.h"
 #include "app/studio/scenario_items.h"
 #include "core/scenario/clip_library.h"
 #include "core/scenario/scenario_mdp.h"

@@ -9,7 +9,7 @@
 
 #include "app/studio/add_style.h"
 #include "app/studio/learn_settings.h"
-#include "app/studio/project_file.h"
+#include "app/project/project_file.h"
 
 using namespace styleirl::studio;
 

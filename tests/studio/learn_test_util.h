@@ -10,8 +10,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
-#include "app/studio/project_data.h"
-#include "app/studio/project_file.h"
+#include "app/project/project_data.h"
+#include "app/project/project_file.h"
 #include "core/scenario/controllers.h"
 #include "core/scenario/environment_json.h"
 #include "core/scenario/examples.h"

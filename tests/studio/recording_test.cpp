@@ -17,7 +17,7 @@
 #include "app/studio/example_items.h"
 #include "app/studio/motion_worker.h"
 #include "app/studio/project_document.h"
-#include "app/studio/project_file.h"
+#include "app/project/project_file.h"
 #include "app/studio/recording.h"
 #include "app/studio/recording_log.h"
 

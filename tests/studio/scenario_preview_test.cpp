@@ -13,7 +13,7 @@
 #include <QThread>
 
 #include "app/studio/demo_project.h"
-#include "app/studio/project_file.h"
+#include "app/project/project_file.h"
 #include "app/studio/scenario_items.h"
 #include "app/studio/scenario_worker.h"
 #include "app/studio/studio_paths.h"
