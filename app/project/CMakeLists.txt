@@ -2,6 +2,7 @@
 # reads its contents against core. QtCore only (JSON, QSaveFile), no GUI: the studio and the
 # command-line tool both link it.
 add_library(styleirl_project STATIC
+  learn_settings.cpp
   project_data.cpp
   project_file.cpp
   project_contents.cpp

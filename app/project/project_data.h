@@ -8,7 +8,7 @@
 #include <QString>
 #include <QVector>
 
-#include "app/studio/learn_settings.h"
+#include "app/project/learn_settings.h"
 
 namespace styleirl::studio {
 
@@ -49,5 +49,8 @@ struct ProjectData {
 
 // An untitled project: the given motion library, no environments, default settings.
 ProjectData new_project(const QString& motion_library);
+
+// A name no entry of items uses: base, else "base 2", "base 3", ...
+QString unused_name(const QVector<ProjectItem>& items, const QString& base);
 
 }  // namespace styleirl::studio

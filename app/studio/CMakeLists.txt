@@ -26,7 +26,6 @@ add_library(styleirl_studio_lib STATIC
   learn_controller.cpp
   learn_inputs.cpp
   learn_session.cpp
-  learn_settings.cpp
   learn_worker.cpp
   learning_dock.cpp
   learning_dock_features.cpp

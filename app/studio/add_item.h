@@ -23,7 +23,4 @@ class AddItem : public QUndoCommand {
   int row_;
 };
 
-// A name not yet used in the section: base, else "base 2", "base 3", ...
-QString unused_name(const QVector<ProjectItem>& items, const QString& base);
-
 }  // namespace styleirl::studio

@@ -7,8 +7,8 @@
 
 #include <QUndoCommand>
 
-#include "app/studio/learn_request.h"
 #include "app/project/project_data.h"
+#include "app/studio/learn_request.h"
 
 namespace styleirl::studio {
 

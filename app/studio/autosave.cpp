@@ -7,8 +7,8 @@
 #include <QFileInfo>
 #include <QGuiApplication>
 
-#include "app/studio/project_document.h"
 #include "app/project/project_file.h"
+#include "app/studio/project_document.h"
 
 namespace styleirl::studio {
 

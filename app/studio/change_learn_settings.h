@@ -5,7 +5,7 @@
 
 #include <QUndoCommand>
 
-#include "app/studio/learn_settings.h"
+#include "app/project/learn_settings.h"
 
 namespace styleirl::studio {
 

@@ -111,7 +111,13 @@ DemoProject make_demo_project(const QString& assets_dir) {
   d.settings.wander_clips = 40;
   if (!add_environments(assets_dir, d, &out.error)) return out;
   QSet<QString> names;
-  for (const QString& path : files(assets_dir + QStringLiteral("/styles"), "*.style.json")) {
+  // The map's styles first, so the project opens on a map (obstacles and a goal, solved in
+  // seconds) rather than on a corridor of a million states.
+  QStringList style_files = files(assets_dir + QStringLiteral("/styles"), "*.style.json");
+  std::stable_partition(style_files.begin(), style_files.end(), [](const QString& f) {
+    return QFileInfo(f).fileName().startsWith(QLatin1String("map_"));
+  });
+  for (const QString& path : style_files) {
     if (!add_style(path, d, names, &out.error)) return out;
   }
   // The environments examples were recorded in first (in the order they first appear), so the

@@ -28,14 +28,4 @@ std::optional<ScenarioExample> item_example(const ProjectItem& item, QString* er
   return parsed->examples.front();
 }
 
-QString unused_name(const QVector<ProjectItem>& items, const QString& base) {
-  QSet<QString> used;
-  for (const ProjectItem& i : items) used.insert(i.name);
-  if (!used.contains(base)) return base;
-  for (int n = 2;; ++n) {
-    const QString name = QStringLiteral("%1 %2").arg(base).arg(n);
-    if (!used.contains(name)) return name;
-  }
-}
-
 }  // namespace styleirl::studio

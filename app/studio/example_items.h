@@ -16,7 +16,5 @@ namespace styleirl::studio {
 ProjectItem example_item(const ScenarioExample& example);
 // The example an entry holds; nullopt with *error set when it is not one.
 std::optional<ScenarioExample> item_example(const ProjectItem& item, QString* error = nullptr);
-// base, or "base 2", "base 3", ... : the first not used by an entry of items.
-QString unused_name(const QVector<ProjectItem>& items, const QString& base);
 
 }  // namespace styleirl::studio

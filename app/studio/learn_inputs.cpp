@@ -11,28 +11,7 @@ namespace {
 QString tr(const char* text) { return QCoreApplication::translate("LearnInputs", text); }
 std::string s(const QString& q) { return q.toStdString(); }
 
-std::string json_text(const QJsonObject& o) {
-  return QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString();
-}
-
 }  // namespace
-
-Result<Environment> environment_of(const ProjectItem& item) {
-  if (!item.json.contains(QLatin1String("format"))) {
-    return Error{s(tr("environment \"%1\" is not a %2 entry (it has no \"format\")")
-                       .arg(item.name, QLatin1String(kEnvironmentFormat)))};
-  }
-  return parse_environment(json_text(item.json), s(tr("environment \"%1\"").arg(item.name)));
-}
-
-Result<ScenarioExample> example_of(const ProjectItem& item) {
-  const QJsonObject set{{"format", QLatin1String(kExamplesFormat)},
-                        {"style", QString()},
-                        {"examples", QJsonArray{item.json}}};
-  Result<ExampleSet> r = parse_examples(json_text(set), s(tr("example \"%1\"").arg(item.name)));
-  if (!r) return Error{r.error()};
-  return r->examples.front();
-}
 
 Result<std::shared_ptr<const ClipLibrary>> ScenarioBuilds::library(const QString& path) {
   // The scenarios' clip names (TAKE:K) are those of the default import (clip_library.h).

@@ -14,16 +14,13 @@
 #include <QString>
 #include <QVector>
 
-#include "app/studio/learn_request.h"
 #include "app/project/project_data.h"
+#include "app/studio/learn_request.h"
+#include "app/studio/scenario_items.h"
 #include "core/scenario/build_scenario.h"
 #include "core/scenario/environment_json.h"
 
 namespace styleirl::studio {
-
-// Cheap, any thread: the entry as a core Environment / ScenarioExample, or why not.
-Result<Environment> environment_of(const ProjectItem& item);
-Result<ScenarioExample> example_of(const ProjectItem& item);
 
 // The project's learning inputs for one scenario kind.
 struct ProjectLearnJob {

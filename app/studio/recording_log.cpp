@@ -82,7 +82,7 @@ Result<RecoveredRecording> recover_recording(const std::string& header,
   out.name = h->value(QLatin1String("recording")).toString().toStdString();
   out.project = h->value(QLatin1String("project")).toString();
   out.environment = h->value(QLatin1String("environment")).toString().toStdString();
-  ScenarioExample piece{out.name, out.environment, start_of(h->value("start").toObject()), {}};
+  ScenarioExample piece{out.name, out.environment, start_of(h->value("start").toObject()), {}, {}};
   for (const std::string& line : steps) {
     const std::optional<QJsonObject> s = parse_line(line);
     if (!s || !s->value(QLatin1String("clip")).isString()) break;

@@ -49,7 +49,8 @@ Result<StyleEntry> style_of(const ProjectItem& item) {
   s.name = item.name.toStdString();
   s.scenario = o.value(QLatin1String("scenario")).toString().toStdString();
   if (!parse_scenario_kind(s.scenario)) {
-    return Error{where + ": \"scenario\" must be navigation or map, got \"" + s.scenario + "\""};
+    return Error{where + ": \"scenario\" must be navigation, map, bombardment or floor, got \"" +
+                 s.scenario + "\""};
   }
   const QJsonValue features = o.value(QLatin1String("features"));
   const QJsonValue weights = o.value(QLatin1String("weights"));

@@ -12,8 +12,8 @@
 #include <QJsonObject>
 #include <QString>
 
-#include "app/studio/environment_shapes.h"
 #include "app/project/project_data.h"
+#include "app/studio/environment_shapes.h"
 #include "core/scenario/environment.h"
 #include "core/scenario/examples.h"
 #include "core/scenario/scenario_mdp.h"
@@ -24,7 +24,7 @@ namespace styleirl::studio {
 // A style: reward weights over named features (Lee & Popovic 2010, Eq. 5: R = w . Phi).
 struct StyleEntry {
   std::string name;
-  std::string scenario;  // "map", "navigation"
+  std::string scenario;  // scenario_kind_name(): "map", "navigation", "bombardment", "floor"
   std::vector<std::string> features;
   std::vector<double> weights;  // one per feature, finite, not all zero
 };

@@ -23,8 +23,8 @@
 #include <QString>
 #include <QVector>
 
-#include "app/studio/loaded_motion.h"
 #include "app/project/project_data.h"
+#include "app/studio/loaded_motion.h"
 #include "app/studio/scenario_items.h"
 #include "core/scenario/clip_library.h"
 #include "core/scenario/scenario_mdp.h"

@@ -8,8 +8,8 @@
 #include <QTimer>
 
 #include "app/studio/automation.h"
-#include "app/studio/drive_controller.h"
 #include "app/studio/demo_project.h"
+#include "app/studio/drive_controller.h"
 #include "app/studio/main_window.h"
 #include "app/studio/preview_dock.h"
 #include "app/studio/studio_options.h"

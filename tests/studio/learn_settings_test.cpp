@@ -7,9 +7,9 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 
-#include "app/studio/add_style.h"
-#include "app/studio/learn_settings.h"
+#include "app/project/learn_settings.h"
 #include "app/project/project_file.h"
+#include "app/studio/add_style.h"
 
 using namespace styleirl::studio;
 

@@ -11,13 +11,13 @@
 #include <QTemporaryDir>
 #include <QUndoStack>
 
+#include "app/project/project_file.h"
 #include "app/studio/autosave.h"
 #include "app/studio/drive_worker.h"
 #include "app/studio/edit_examples.h"
 #include "app/studio/example_items.h"
 #include "app/studio/motion_worker.h"
 #include "app/studio/project_document.h"
-#include "app/project/project_file.h"
 #include "app/studio/recording.h"
 #include "app/studio/recording_log.h"
 

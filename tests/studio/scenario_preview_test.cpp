@@ -12,8 +12,8 @@
 #include <QSet>
 #include <QThread>
 
-#include "app/studio/demo_project.h"
 #include "app/project/project_file.h"
+#include "app/studio/demo_project.h"
 #include "app/studio/scenario_items.h"
 #include "app/studio/scenario_worker.h"
 #include "app/studio/studio_paths.h"
@@ -111,7 +111,7 @@ TEST_CASE("the committed demo project is what assets/ makes (styleirl-studio --w
 TEST_CASE("the demo project holds every shipped environment, style and example, each readable",
           "[studio]") {
   const ProjectData& d = demo();
-  CHECK(d.environments.size() == 10);
+  CHECK(d.environments.size() == 13);
   CHECK(d.environments.front().name == QStringLiteral("map_crates"));
   QSet<QString> environments;
   for (const ProjectItem& e : d.environments) {
@@ -119,7 +119,7 @@ TEST_CASE("the demo project holds every shipped environment, style and example, 
     REQUIRE(env);
     environments.insert(e.name);
   }
-  CHECK(d.styles.size() == 6);
+  CHECK(d.styles.size() == 9);
   QSet<QString> styles;
   for (const ProjectItem& s : d.styles) {
     Result<StyleEntry> style = style_of(s);
@@ -155,7 +155,7 @@ TEST_CASE("project entries that are not valid name the entry", "[studio]") {
   style.json.insert("weights", QJsonArray{0.0, 0.0});
   CHECK_THAT(style_of(style).error(), Catch::Contains("every weight is zero"));
   style.json.insert("scenario", "space");
-  CHECK_THAT(style_of(style).error(), Catch::Contains("navigation or map"));
+  CHECK_THAT(style_of(style).error(), Catch::Contains("navigation, map, bombardment or floor"));
   ProjectItem ex{QStringLiteral("e"), QJsonObject{{"name", "e"}, {"environment", "small"}}};
   CHECK_FALSE(example_of(ex));
 }

@@ -1,4 +1,4 @@
-#include "app/studio/learn_settings.h"
+#include "app/project/learn_settings.h"
 
 #include <QCoreApplication>
 #include <QJsonArray>
