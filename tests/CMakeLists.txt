@@ -302,14 +302,14 @@ add_test(NAME "studio: binary refuses an unknown environment"
 set_tests_properties("studio: binary refuses an unknown environment" PROPERTIES LABELS studio
                      RESOURCE_LOCK xvfb
                      ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/studio_config"
-                     PASS_REGULAR_EXPRESSION "no environment called \"Nowhere\" \\(it has: map_crates, map_pillars_8m, map_hurdles_10m, navigation, map_corridor_11m, map_garden_9m, map_maze_12m, map_open_6m, map_scatter_12m, map_wall_gap_10m\\)\nexit=2\n$")
+                     PASS_REGULAR_EXPRESSION "no environment called \"Nowhere\" \\(it has: map_crates, map_pillars_8m, map_hurdles_10m, bombardment_corridor, navigation, bombardment_ahead, floor_spiral, map_corridor_11m, map_garden_9m, map_maze_12m, map_open_6m, map_scatter_12m, map_wall_gap_10m\\)\nexit=2\n$")
 add_test(NAME "studio: binary refuses an unknown preview style"
          COMMAND sh -c "$0 -a -s '-screen 0 1600x1000x24' $1 --preview-style moonwalk --screenshot x.png 2>&1; echo exit=$?"
                  ${STYLEIRL_XVFB_RUN} $<TARGET_FILE:styleirl-studio>)
 set_tests_properties("studio: binary refuses an unknown preview style" PROPERTIES LABELS studio
                      RESOURCE_LOCK xvfb
                      ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/studio_config"
-                     PASS_REGULAR_EXPRESSION "no style called \"moonwalk\" \\(it has: normal, playful, watchful, backward, run, walk\\)\nexit=2\n$")
+                     PASS_REGULAR_EXPRESSION "no style called \"moonwalk\" \\(it has: normal, playful, watchful, procrastinating, relaxed, scared, backward, run, walk\\)\nexit=2\n$")
 add_test(NAME "studio: binary names a corrupt project and exits 1"
          COMMAND sh -c "printf '{\"format\": ' > $2 && $0 -a -s '-screen 0 1600x1000x24' $1 $2 --screenshot x.png 2>&1; echo exit=$?"
                  ${STYLEIRL_XVFB_RUN} $<TARGET_FILE:styleirl-studio>

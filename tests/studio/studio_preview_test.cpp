@@ -229,7 +229,7 @@ class StudioPreviewTest : public QObject {
     // Saved as a style: a new entry with the blend's weights, one undo step.
     QString error;
     QVERIFY2(b.save_as_style(QStringLiteral("careful play"), &error), qPrintable(error));
-    QCOMPARE(w.document()->data().styles.size(), 7);
+    QCOMPARE(w.document()->data().styles.size(), 10);
     const ProjectItem& saved = w.document()->data().styles.back();
     QCOMPARE(saved.name, QStringLiteral("careful play"));
     styleirl::Result<StyleEntry> style = style_of(saved);
@@ -238,7 +238,7 @@ class StudioPreviewTest : public QObject {
     QVERIFY(w.preview_dock()->style_box()->findData(QStringLiteral("careful play")) >= 0);
     QVERIFY(b.chooser(QStringLiteral("careful play")));
     undo.undo();
-    QCOMPARE(w.document()->data().styles.size(), 6);
+    QCOMPARE(w.document()->data().styles.size(), 9);
   }
 };
 

@@ -69,7 +69,7 @@ class StudioWindowTest : public QObject {
     QVERIFY(w.document()->file_path().isEmpty());
     QTRY_VERIFY_WITH_TIMEOUT(w.preview()->current() && !w.preview()->busy() && !w.motion()->busy(),
                              90000);
-    QCOMPARE(w.document()->data().environments.size(), 10);
+    QCOMPARE(w.document()->data().environments.size(), 13);
     QVERIFY(w.motion()->motion());
     QCOMPARE(w.clip_browser()->num_rows(), w.motion()->motion()->num_clips());
     QVERIFY(w.clip_browser()->num_rows() > 100);
