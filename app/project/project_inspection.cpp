@@ -89,8 +89,9 @@ Result<ProjectInspection> inspect_project(const ProjectData& data) {
     out.examples.push_back(std::move(s));
   }
   // Per scenario kind, the features of the first environment of that kind that built.
-  std::vector<std::vector<FeatureInfo>> features(2);
-  std::vector<bool> have(2, false);
+  constexpr int kKinds = static_cast<int>(ScenarioKind::kFloor) + 1;
+  std::vector<std::vector<FeatureInfo>> features(kKinds);
+  std::vector<bool> have(kKinds, false);
   for (const Environment& env : c.environments) {
     Result<std::shared_ptr<const ScenarioMdp>> mdp = build_environment(c, *clips, env.name);
     out.environment_builds.push_back(mdp.ok());

@@ -92,6 +92,19 @@ TEST_CASE("project check: a valid project", "[project]") {
   CHECK(j["styles"] == 1);
 }
 
+// The bundled demo holds every scenario kind (map, navigation, bombardment, floor): each
+// environment is built and each example replayed, and the styles are checked per kind.
+TEST_CASE("project check: the bundled demo project, every scenario kind", "[project]") {
+  const CliRun r = run_cli(
+      {"project", "check", std::string(STYLEIRL_SOURCE_DIR) + "/assets/projects/demo.styleirl"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["valid"] == true);
+  CHECK(j["environments"] == 13);
+  CHECK(j["styles"] == 9);
+}
+
 TEST_CASE("project check: each invalid item is refused, naming it", "[project]") {
   using Catch::Contains;
   CHECK_THAT(refusal([](json& p) { p["environments"][0]["discretization"]["heading_slots"] = 3; }),
