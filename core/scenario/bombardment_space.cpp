@@ -84,33 +84,27 @@ void BombardmentSpace::expand(uint64_t key, std::vector<SpaceEdge>& out,
   const Decoded d = decode(key);
   const int slots = moves_.slots();
   const int fuse = env_.bombs.fuse_steps, period = env_.bombs.period_steps;
-  for (int next : moves_.successors(d.clip)) {
-    const int32_t li = moves_.landing_index(next, d.h);
-    if (li < 0) {
-      ++dropped.warp;
-      continue;
-    }
-    const GridLanding& l = moves_.landing(li);
-    uint8_t flags = 0;
-    if (!moves_.clear(d.ix, d.iz, l, flags, dropped)) continue;
-    const int jx = d.ix + l.dix, jz = d.iz + l.diz;
-    const int jh = ((d.h + l.dh) % slots + slots) % slots;
-    const Eigen::Vector2d at = moves_.centre(jx, jz);
-    int older = d.bombs[0], newer = d.bombs[1];
-    // The older bomb's countdown is fuse - period - phase; it explodes when that reaches 0.
-    if (older >= 0 && fuse - period - d.phase - 1 <= 0) {
-      if (bomb_distance(at, older) < env_.bombs.blast_radius_m) flags |= kHazardDamage;
-      older = -1;
-    }
-    const int phase = (d.phase + 1) % phases_;
-    if (phase == 0) {
-      older = newer;
-      newer = bomb_drop_cell(env_, at.y(), jh * 2 * M_PI / slots);
-    }
-    const uint64_t grid = grid_key(next, jh, jz, jx, slots, moves_.nz(), moves_.nx());
-    out.push_back(
-        {hazard_key(grid, phase, older, newer, phases_, base_), static_cast<uint32_t>(li), flags});
-  }
+  moves_.for_each_move(d.clip, d.ix, d.iz, d.h, dropped,
+                       [&](int next, int32_t li, int jx, int jz, int jh, uint8_t flags) {
+                         const Eigen::Vector2d at = moves_.centre(jx, jz);
+                         int older = d.bombs[0], newer = d.bombs[1];
+                         // The older bomb's countdown is fuse - period - phase; it explodes when
+                         // that reaches 0.
+                         if (older >= 0 && fuse - period - d.phase - 1 <= 0) {
+                           if (bomb_distance(at, older) < env_.bombs.blast_radius_m)
+                             flags |= kHazardDamage;
+                           older = -1;
+                         }
+                         const int phase = (d.phase + 1) % phases_;
+                         if (phase == 0) {
+                           older = newer;
+                           newer = bomb_drop_cell(env_, at.y(), jh * 2 * M_PI / slots);
+                         }
+                         const uint64_t grid =
+                             grid_key(next, jh, jz, jx, slots, moves_.nz(), moves_.nx());
+                         out.push_back({hazard_key(grid, phase, older, newer, phases_, base_),
+                                        static_cast<uint32_t>(li), flags});
+                       });
 }
 
 void BombardmentSpace::features(uint64_t key, const SpaceEdge& edge, std::span<float> phi) const {

@@ -65,21 +65,12 @@ void FloorSpace::expand(uint64_t key, std::vector<SpaceEdge>& out, DropCounts& d
   const int ix = static_cast<int>(g % nx), iz = static_cast<int>(g / nx % nz);
   const int h = static_cast<int>(g / nx / nz % slots), c = static_cast<int>(g / nx / nz / slots);
   const int nt = std::min(t + 1, phases_ - 1);
-  for (int next : moves_.successors(c)) {
-    const int32_t li = moves_.landing_index(next, h);
-    if (li < 0) {
-      ++dropped.warp;
-      continue;
-    }
-    const GridLanding& l = moves_.landing(li);
-    uint8_t flags = 0;
-    if (!moves_.clear(ix, iz, l, flags, dropped)) continue;
-    const int jx = ix + l.dix, jz = iz + l.diz;
-    const int jh = ((h + l.dh) % slots + slots) % slots;
-    if (on_fallen(moves_.centre(jx, jz), t + 1)) flags |= kHazardDamage;
-    const uint64_t grid = grid_key(next, jh, jz, jx, slots, nz, nx);
-    out.push_back({hazard_key(grid, nt, -1, -1, phases_, 1), static_cast<uint32_t>(li), flags});
-  }
+  moves_.for_each_move(
+      c, ix, iz, h, dropped, [&](int next, int32_t li, int jx, int jz, int jh, uint8_t flags) {
+        if (on_fallen(moves_.centre(jx, jz), t + 1)) flags |= kHazardDamage;
+        const uint64_t grid = grid_key(next, jh, jz, jx, slots, nz, nx);
+        out.push_back({hazard_key(grid, nt, -1, -1, phases_, 1), static_cast<uint32_t>(li), flags});
+      });
 }
 
 void FloorSpace::features(uint64_t key, const SpaceEdge& edge, std::span<float> phi) const {

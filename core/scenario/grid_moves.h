@@ -51,6 +51,25 @@ class GridMoves {
   // Whether landing l played from cell (ix, iz) stays on the map and clear; counts the cause
   // when not, and sets kJumpOver in flags when a jump passes over a low obstacle.
   bool clear(int ix, int iz, const GridLanding& l, uint8_t& flags, DropCounts& d) const;
+  // Every move from clip c at cell (ix, iz), heading slot h: for each clip that may follow,
+  // its landing, dropped (counted in d) when it has none or is not clear(), else
+  // f(next, landing index, jx, jz, jh, flags) with the cell and slot it lands on and the flags
+  // clear() set.
+  template <class F>
+  void for_each_move(int c, int ix, int iz, int h, DropCounts& d, F&& f) const {
+    for (int next : successors(c)) {
+      const int32_t li = landing_index(next, h);
+      if (li < 0) {
+        ++d.warp;
+        continue;
+      }
+      const GridLanding& l = landing(li);
+      uint8_t flags = 0;
+      if (!clear(ix, iz, l, flags, d)) continue;
+      const int jh = ((h + l.dh) % slots_ + slots_) % slots_;
+      f(next, li, ix + l.dix, iz + l.diz, jh, flags);
+    }
+  }
   // The start's cell and heading slot (clamped into the grid).
   void locate(const StartPose& s, int& ix, int& iz, int& h) const;
 

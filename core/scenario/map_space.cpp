@@ -96,23 +96,14 @@ void MapSpace::expand(uint64_t key, std::vector<SpaceEdge>& out, DropCounts& dro
   const int iz = static_cast<int>(key / nx_ % nz_);
   const int h = static_cast<int>(key / nx_ / nz_ % slots_);
   const int c = static_cast<int>(key / nx_ / nz_ / slots_);
-  for (int next : moves_.successors(c)) {
-    const int32_t li = moves_.landing_index(next, h);
-    if (li < 0) {
-      ++dropped.warp;
-      continue;
-    }
-    const GridLanding& l = moves_.landing(li);
-    uint8_t flags = 0;
-    if (!moves_.clear(ix, iz, l, flags, dropped)) continue;
-    const int jx = ix + l.dix, jz = iz + l.diz;
-    const int jh = ((h + l.dh) % slots_ + slots_) % slots_;
-    const Eigen::Vector2d end = moves_.centre(jx, jz);
-    const uint64_t to = env_.goal->contains(end.x(), end.y())
-                            ? goal_key_
-                            : grid_key(next, jh, jz, jx, slots_, nz_, nx_);
-    out.push_back({to, static_cast<uint32_t>(li), flags});
-  }
+  moves_.for_each_move(c, ix, iz, h, dropped,
+                       [&](int next, int32_t li, int jx, int jz, int jh, uint8_t flags) {
+                         const Eigen::Vector2d end = moves_.centre(jx, jz);
+                         const uint64_t to = env_.goal->contains(end.x(), end.y())
+                                                 ? goal_key_
+                                                 : grid_key(next, jh, jz, jx, slots_, nz_, nx_);
+                         out.push_back({to, static_cast<uint32_t>(li), flags});
+                       });
 }
 
 void MapSpace::features(uint64_t key, const SpaceEdge& edge, std::span<float> phi) const {
