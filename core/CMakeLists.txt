@@ -57,7 +57,7 @@ styleirl_core_module(styleirl_motion_base
   DEPS styleirl_util Eigen3::Eigen)
 
 styleirl_core_module(styleirl_motion_io
-  SOURCES motion/io/bvh_check.cpp motion/io/format_check.cpp motion/io/gltf_check.cpp
+  SOURCES motion/io/bvh_check.cpp motion/io/format_check.cpp motion/io/gltf_check.cpp motion/io/gltf_references.cpp
           motion/io/fbx_check.cpp motion/io/motion_import.cpp motion/io/normalize.cpp
           motion/io/bvh_writer.cpp motion/io/gltf_writer.cpp
   DEPS styleirl_motion_base

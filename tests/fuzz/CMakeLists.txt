@@ -15,8 +15,13 @@ endforeach()
 
 # styleirl_fuzz_target(name corpus [libraries...]): tests/fuzz/<name>.cpp, linked with the
 # libraries given (default: styleirl_core), seeded from corpus/<corpus>/ with the dictionary
-# <corpus>.dict, and LeakSanitizer suppressions from <corpus>.supp if there is one. The four
+# <corpus>.dict, and LeakSanitizer suppressions from <corpus>.supp if there is one. The
 # campaigns share the suite's fuzz budget: 45 s each at most.
+#
+# The suite's campaigns start from a fixed seed, so a run tries the same inputs in the same order
+# on every machine (a slower machine stops earlier in that sequence, never elsewhere): the test
+# result does not depend on luck. Exploring with new seeds is a separate, manual step
+# (docs/testing.md, "Fuzzing"); each crash it finds is fixed and its input added to the corpus.
 function(styleirl_fuzz_target name corpus)
   add_executable(${name} ${name}.cpp)
   set(libraries ${ARGN})
@@ -30,7 +35,7 @@ function(styleirl_fuzz_target name corpus)
   set(work_corpus ${CMAKE_CURRENT_BINARY_DIR}/${name}_corpus)
   file(MAKE_DIRECTORY ${work_corpus})
   add_test(NAME "fuzz: ${name}"
-           COMMAND ${name} -runs=200000 -max_total_time=45 -timeout=10 -rss_limit_mb=2048
+           COMMAND ${name} -seed=1 -runs=200000 -max_total_time=45 -timeout=10 -rss_limit_mb=2048
                    -dict=${CMAKE_CURRENT_SOURCE_DIR}/${corpus}.dict
                    -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}-
                    ${work_corpus} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus})

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/motion/io/format_check.h"
+#include "core/motion/io/gltf_references.h"
 
 namespace styleirl {
 
@@ -131,7 +132,8 @@ class GltfChecker {
     if (Status s = buffers(root); !s) return s;
     if (Status s = views(root); !s) return s;
     if (Status s = accessors(root); !s) return s;
-    return images(root);
+    if (Status s = images(root); !s) return s;
+    return check_gltf_references(root, name_);
   }
 
  private:

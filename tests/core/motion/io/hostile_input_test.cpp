@@ -8,6 +8,8 @@
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
 #include <cstring>
+#include <tuple>
+#include <vector>
 
 #include "core/motion/io/bvh_writer.h"
 #include "core/motion/io/format_check.h"
@@ -198,6 +200,43 @@ TEST_CASE("glTF JSON: nesting, URIs and declared lengths are checked first", "[m
                "componentType": 5125}, "values": {"bufferView": 0, "byteOffset": 8}})");
   fails_with(dir.write("sparse.gltf", text),
              "accessor 1's sparse values needs 56 bytes of bufferView 0, which has 16");
+}
+
+TEST_CASE("glTF JSON: references between objects are checked first", "[motion][hostile]") {
+  TempDir dir;
+  // Each edit of the good two-node file names something that is not there.
+  const std::vector<std::tuple<std::string, std::string, std::string>> edits = {
+      {R"("scene": 0)", R"("scene": 3)", "glTF's scene names no entry of 'scenes' (it has 1)"},
+      {R"("children": [1])", R"("children": [7])",
+       "node 0's children names no entry of 'nodes' (it has 2)"},
+      {R"("children": [1])", R"("children": [0])", "node 0 has more than one parent"},
+      {R"("sampler": 0)", R"("sampler": 2)",
+       "animation 0's channel 0's sampler names none of the animation's 1 samplers"},
+      {R"({"node": 0, )", R"({"node": -1, )",
+       "animation 0's channel 0's target's node names no entry of 'nodes'"},
+      {R"("output": 1)", R"("output": 9)",
+       "animation 0's sampler 0's output names no entry of 'accessors' (it has 2)"},
+      {R"({"input": 0, )", R"({"input": 1, )",
+       "animation 0's sampler 0's input is not a SCALAR accessor"},
+      {R"({"name": "Leg", )", R"({"name": "Leg", "children": [0], )", "node 0 is its own ancestor"},
+      {R"("scenes": [)", R"("skins": [{"joints": [0, 1]}], "scenes": [)",
+       "skin 0 has no inverseBindMatrices"},
+      {R"("scenes": [)", R"("skins": [{"joints": [0, 1], "inverseBindMatrices": 0}], "scenes": [)",
+       "skin 0's inverseBindMatrices is not a MAT4 accessor with a matrix per joint"},
+      {R"("scenes": [)",
+       R"("meshes": [{"primitives": [{"attributes": {"POSITION": 5}}]}], "scenes": [)",
+       "mesh 0's primitive 0's attributes POSITION names no entry of 'accessors'"},
+      {R"("scenes": [)",
+       R"("materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}], "scenes": [)",
+       "material 0's baseColorTexture's index names no entry of 'textures' (it has 0)"},
+  };
+  int n = 0;
+  for (const auto& [from, to, message] : edits) {
+    std::string text = gltf_with_keys({0, 1, 2, 3});
+    REQUIRE(text.find(from) != std::string::npos);
+    text.replace(text.find(from), from.size(), to);
+    fails_with(dir.write("ref" + std::to_string(n++) + ".gltf", text), message);
+  }
 }
 
 TEST_CASE("GLB: the header's and chunks' lengths are checked against the file's size",
