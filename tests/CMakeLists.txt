@@ -150,6 +150,7 @@ add_executable(styleirl_scenario_tests
   core/scenario/steering_test.cpp
   core/scenario/hazard_test.cpp
   core/scenario/hazard_environment_test.cpp
+  core/scenario/warm_cold_test.cpp
 )
 target_link_libraries(styleirl_scenario_tests PRIVATE styleirl_core styleirl_catch_main)
 target_compile_definitions(styleirl_scenario_tests PRIVATE STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -77,9 +77,9 @@ double feature_q(const Mdp& mdp, int f, const TieWorkspace& ws, size_t i, uint32
 }
 
 // Policy iteration on the MDP restricted to the candidates, with Phi_f as reward: switches a
-// tied state only for a gain above tol_f, so it ends; ws.values then hold the restricted
-// optimum. Returns the number of evaluations, or -1 when cancelled.
-int solve_restricted(const Mdp& mdp, int f, double tol_f, TieWorkspace& ws,
+// tied state for a gain above `gain` (rounding level), so it ends; ws.values then hold the
+// restricted optimum. Returns the number of evaluations, or -1 when cancelled.
+int solve_restricted(const Mdp& mdp, int f, double gain, TieWorkspace& ws,
                      const std::atomic<bool>* cancel) {
   int evaluations = 0;
   for (int round = 0; round < 1000; ++round) {
@@ -99,7 +99,7 @@ int solve_restricted(const Mdp& mdp, int f, double tol_f, TieWorkspace& ws,
           best_action = ws.cand[j];
         }
       }
-      if (best > current + tol_f) {
+      if (best > current + gain) {
         ws.policy[s] = best_action;
         const EdgeId edge = mdp.first_edge(s) + static_cast<EdgeId>(best_action);
         ws.evaluation.nodes[s].take(mdp.phi(edge)[f], mdp.next(edge));
@@ -142,24 +142,14 @@ void prune(const Mdp& mdp, int f, double tol_f, TieWorkspace& ws) {
 
 TieStats lexicographic_picks(const Mdp& mdp, const double* r, std::span<const double> values,
                              double tol, double tie_tolerance, std::span<const StateId> tied,
-                             const Policy& policy, const std::vector<int>& order, bool may_reuse,
-                             TieWorkspace& ws, std::vector<TiePick>& picks,
-                             const std::atomic<bool>* cancel) {
+                             const Policy& policy, const std::vector<int>& order, TieWorkspace& ws,
+                             std::vector<TiePick>& picks, const std::atomic<bool>* cancel) {
   TieStats stats;
   picks.clear();
   optimal_candidates(mdp, r, values, tol, tied, ws);
   stats.tied = static_cast<int64_t>(ws.states.size());
   if (ws.states.empty()) return stats;
-  // The same restricted problems as last time, if the candidates and the policy at the tied
-  // states are those the last answer left (the caller guarantees the rest of the policy is).
-  bool same = may_reuse && ws.cand == ws.last_cand && ws.states == ws.last_states;
-  for (size_t i = 0; same && i < ws.states.size(); ++i) {
-    same = policy[ws.states[i]] == ws.last_actions[i];
-  }
-  if (same) return stats;
-  ws.last_cand = ws.cand;
-  ws.last_states = ws.states;
-  const std::vector<StateId> all_tied = ws.states;
+  ws.all_tied = ws.states;
 
   const int64_t n = mdp.num_states();
   ws.evaluation.prepare(n);
@@ -170,10 +160,11 @@ TieStats lexicographic_picks(const Mdp& mdp, const double* r, std::span<const do
     ++stats.features_used;
     if (max_abs == 0.0) continue;  // Phi_f is 0 on every edge that matters: all tie
     const double tol_f = tie_tolerance * max_abs / (1.0 - mdp.gamma());
-    const int evaluations = solve_restricted(mdp, f, tol_f, ws, cancel);
-    if (evaluations < 0) {  // cancelled: forget the unfinished answer
-      ws.last_states.clear();
-      ws.last_cand.clear();
+    // As the solver's own switches (optimal_policy.cpp): any gain above 1024 ulps of |V_f|.
+    const double gain = std::min(
+        tol_f, 1024 * std::numeric_limits<double>::epsilon() * max_abs / (1 - mdp.gamma()));
+    const int evaluations = solve_restricted(mdp, f, gain, ws, cancel);
+    if (evaluations < 0) {
       stats.cancelled = true;
       return stats;
     }
@@ -183,9 +174,7 @@ TieStats lexicographic_picks(const Mdp& mdp, const double* r, std::span<const do
   }
   // Equal in every feature: the lowest index.
   for (size_t i = 0; i < ws.states.size(); ++i) ws.policy[ws.states[i]] = ws.cand[ws.offsets[i]];
-  ws.last_actions.clear();
-  for (const StateId s : all_tied) {
-    ws.last_actions.push_back(ws.policy[s]);
+  for (const StateId s : ws.all_tied) {
     if (ws.policy[s] != policy[s]) picks.push_back({s, ws.policy[s]});
   }
   return stats;

@@ -5,12 +5,14 @@
 //
 // Method. A_0(s) = the actions whose Q under w is within tol of the best. For each feature f in
 // priority order, the MDP restricted to A(s) is solved with Phi_f as the reward (policy iteration
-// that switches only the tied states), and A(s) keeps the actions within tol_f of that optimum;
-// tol_f = tie_tolerance * max |Phi_f| / (1 - gamma). A policy greedy in the restricted optimum is
-// optimal from every state at once, so the result is lexicographically largest from every start
-// state (and in any mean over start states or MDPs). The sequence stops as soon as no state has
-// two candidates; what remains tied after the last feature has equal mu in every feature, and
-// takes its lowest action index.
+// that switches only the tied states, for any gain above rounding, so it ends at the restricted
+// optimum itself whatever policy it starts from), and A(s) keeps the actions within tol_f of that
+// optimum; tol_f = tie_tolerance * max |Phi_f| / (1 - gamma). Every A(s) is thus a function of
+// the optimal values alone: a warm and a cold solve pick the same policy. A policy greedy in the
+// restricted optimum is optimal from every state at once, so the result is lexicographically
+// largest from every start state (and in any mean over start states or MDPs). The sequence stops as
+// soon as no state has two candidates; what remains tied after the last feature has equal mu in
+// every feature, and takes its lowest action index.
 
 #include <atomic>
 #include <cstdint>
@@ -38,11 +40,7 @@ struct TieWorkspace {
   std::vector<StateId> states;    // states with two or more candidates
   std::vector<uint32_t> offsets;  // their candidates: cand[offsets[i], offsets[i + 1])
   std::vector<int32_t> cand;
-  // The last call's input and answer: an identical call (same candidates and policy at the
-  // tied states, whose restricted problems are then identical) answers without solving.
-  std::vector<int32_t> last_cand;
-  std::vector<StateId> last_states;
-  std::vector<int32_t> last_actions;  // the policy at last_states after the last answer
+  std::vector<StateId> all_tied;  // every state that had two or more candidates under w
 };
 
 struct TieStats {
@@ -53,15 +51,13 @@ struct TieStats {
 };
 
 // Picks for the states listed in `tied` (each state's margin under w within tol; others cannot
-// be tied), given values optimal for the edge rewards r (w . Phi) and the optimal policy.
-// `order` is the full priority order of the features. Writes the picks that differ from policy.
-// may_reuse: the policy differs from the one the last call answered only by that call's picks,
-// so an identical set of candidates has the same answer (no picks) and is not solved again.
-// cancel (may be null) is checked before every evaluation.
+// be tied), given values optimal for the edge rewards r (w . Phi; optimal up to rounding) and a
+// policy greedy in them. `order` is the full priority order of the features. Writes the picks
+// that differ from policy. cancel (may be null) is checked before every evaluation.
 TieStats lexicographic_picks(const Mdp& mdp, const double* r, std::span<const double> values,
                              double tol, double tie_tolerance, std::span<const StateId> tied,
-                             const Policy& policy, const std::vector<int>& order, bool may_reuse,
-                             TieWorkspace& ws, std::vector<TiePick>& picks,
+                             const Policy& policy, const std::vector<int>& order, TieWorkspace& ws,
+                             std::vector<TiePick>& picks,
                              const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace styleirl

@@ -42,10 +42,6 @@ Status SolveParams::validate(const Mdp& mdp) const {
 
 namespace {
 
-// Rounds of tie-breaking picks applied as switches before the solver accepts the picks of the
-// last sweep as they are (a safeguard: near-tie chains settle in a few rounds).
-constexpr int kMaxTieRounds = 16;
-
 // Full priority order: the listed features, then the rest in index order.
 std::vector<int> priority_order(const SolveParams& params, int k) {
   std::vector<int> order = params.feature_priority;
@@ -95,7 +91,8 @@ struct Scan {
 struct SolveState {
   const Mdp& mdp;
   const double* rewards;  // per edge
-  double tol;             // tie tolerance (absolute)
+  double tol;             // tie tolerance (absolute): a margin within it is a tie
+  double switch_gain;     // a switch gains more than this (rounding level, at most tol)
   const ValueGrowth& growth;
   double shadow_error;  // a bound on how far a Q from the float copy lies below the exact one
   double* values;
@@ -300,13 +297,13 @@ SweepCounts improve(const SolveState& solve, const SweepPlan& plan) {
       node[s].indegree = float_bits_above(std::max(updated - old, 0.0));
       if (late) mark[s] = switches;
     };
-    auto process_exact = [&, offsets, tol, value, margins](StateId s) {
+    auto process_exact = [&, offsets, tol, gain = solve.switch_gain, value, margins](StateId s) {
       const uint64_t first = offsets[s], last = offsets[s + 1];
       uint64_t chosen = first + static_cast<uint64_t>(policy[s]);
       const double old = v[s];
       const Scan q = scan(value, first, last, chosen);
       // Early sweeps switch half the states at random: selects again.
-      const bool switches = q.other > q.current + tol;
+      const bool switches = q.other > q.current + gain;
       chosen = switches ? q.best_edge : chosen;
       const double margin = q.current - q.other;
       tied[num_tied] = s;  // listed, without a branch, when its margin is within tol: a tie
@@ -321,14 +318,14 @@ SweepCounts improve(const SolveState& solve, const SweepPlan& plan) {
       return static_cast<double>(std::bit_cast<float>(
           std::atomic_ref<uint32_t>(shadow[s]).load(std::memory_order_relaxed)));
     };
-    auto process_from_floats = [&, offsets, tol, shadow_value, margins,
+    auto process_from_floats = [&, offsets, tol, shadow_value, margins, gain = solve.switch_gain,
                                 error = solve.shadow_error](StateId s) {
       const uint64_t first = offsets[s], last = offsets[s + 1];
       uint64_t chosen = first + static_cast<uint64_t>(policy[s]);
       const double old = v[s];
       const Scan q = scan(shadow_value, first, last, chosen);
       // Each Q here is at most error below the exact one (see above).
-      const bool switches = q.other > q.current + error + tol;
+      const bool switches = q.other > q.current + error + gain;
       const double margin = q.current - q.other - error;
       const bool ambiguous = margins && !switches && !(margin > tol);
       deferred[num_deferred] = s;
@@ -575,9 +572,18 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
   // The last evaluation classified growth (it followed a sweep with margins that switched
   // fewer than check_below states), so the next sweep checks; and its largest growth.
   bool classified = false;
+  // A switch must gain more than rounding (1024 ulps of the largest |V|), not more than tol:
+  // iteration then ends at the optimum itself (up to rounding) from any start policy, so the
+  // tie rule's candidates, the actions within tol of it, are the same warm or cold. (Switching
+  // only for gains above tol left a policy up to tol / (1 - gamma) below the optimum that
+  // depended on where iteration began; on the map scenarios, whose float features make many
+  // near-ties of about tol, the candidates then differed, and the picks never settled.)
+  const double switch_gain =
+      std::min(tol, 1024 * std::numeric_limits<double>::epsilon() * value_bound);
   const SolveState state{mdp,
                          r,
                          tol,
+                         switch_gain,
                          growth,
                          shadow_error,
                          solution.values.data(),
@@ -587,8 +593,8 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
                          ws.tied,
                          params.cancel};
   double largest_growth = INFINITY;
-  // Since the tie rule's last answer, only its picks changed the policy.
-  bool only_picks_since = false;
+  // The tie rule's picks were applied: the evaluation after them ends the solve.
+  bool picked = false;
   solution.tied_states = 0;
   int64_t switched = n;
   int iterations = 0;
@@ -633,16 +639,16 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
         assert(!classified);
         continue;
       }
-      if (ws.tied.empty() || solution.tie_rounds == kMaxTieRounds) break;
+      if (ws.tied.empty()) break;
       if (cancelled()) return abandon();
-      // V is optimal up to tol: the tie rule picks among the optimal actions. Its picks may
-      // take actions up to tol below the best, which moves values by up to tol / (1 - gamma)
-      // and can turn a near-tie elsewhere into a switch, or change the candidates: they are
-      // applied like switches, and iteration goes on until the rule agrees with the policy.
+      // V is optimal (up to rounding): the tie rule picks among the actions within tol of it,
+      // once. Its picks may take actions up to tol below the best, which lowers values by up to
+      // tol / (1 - gamma); they are not improved on again (the rule's candidates are defined by
+      // the optimum, not by the values the picks leave), only evaluated.
       const auto tt = Clock::now();
-      const TieStats tie_stats = lexicographic_picks(
-          mdp, r, solution.values, tol, params.tie_tolerance, ws.tied, solution.policy, priority,
-          only_picks_since, ws.tie, ws.picks, params.cancel);
+      const TieStats tie_stats =
+          lexicographic_picks(mdp, r, solution.values, tol, params.tie_tolerance, ws.tied,
+                              solution.policy, priority, ws.tie, ws.picks, params.cancel);
       solution.tied_states = tie_stats.tied;
       solution.tie_solves += tie_stats.features_used;
       solution.tie_evaluations += tie_stats.evaluations;
@@ -650,23 +656,20 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
       solution.improvement_seconds += since(tt);
       if (tie_stats.cancelled) return abandon();
       if (ws.picks.empty()) break;
-      ++solution.tie_rounds;
+      solution.tie_rounds = 1;
       for (const TiePick& tie : ws.picks) {
         const uint64_t edge = mdp.first_edge(tie.state) + static_cast<uint64_t>(tie.action);
         solution.policy[tie.state] = tie.action;
         ws.evaluation.nodes[tie.state].take(r[edge], mdp.next(edge));
-        ws.slack[tie.state] = 0.0f;
         if (check) ws.evaluation.marks[tie.state] = 1;
       }
       switched = static_cast<int64_t>(ws.picks.size());
-      only_picks_since = true;
-    } else {
-      only_picks_since = false;
+      picked = true;
     }
     if (cancelled()) return abandon();
     const auto te = Clock::now();
     // Growth classes only for a sweep that will check them.
-    classified = switched < check_below && margins;
+    classified = switched < check_below && margins && !picked;
     const ValueGrowth* grow = classified ? &growth : nullptr;
     int64_t grown = check ? evaluate_switched(mdp.gamma(), solution.values, ws.evaluation,
                                               max_dirty, grow, ws.growth_classes.data())
@@ -687,6 +690,7 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
     }
     if (few_grew) mark_grown(ws.growth_classes, ws.grown_bits);
     solution.evaluation_seconds += since(te);
+    if (picked) break;
   }
   solution.weights.assign(w.begin(), w.end());
   solution.iterations = iterations;

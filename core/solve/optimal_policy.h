@@ -4,27 +4,32 @@
 //
 // Method: policy iteration (Howard) with exact policy evaluation (policy_evaluation.h). Each
 // improvement sweep switches a state only when another action's Q-value beats the current one
-// by more than the tie tolerance, so the policy improves strictly and iteration ends; at the end
-// V is optimal, and the tie-breaking rule below picks among the optimal actions, so that ties
-// cannot make the same w yield different feature expectations (the paper, Section 4.3).
+// by more than rounding (1024 ulps of the largest |V|, or the tie tolerance if smaller), so the
+// policy improves strictly and iteration ends; at the end V is the optimum V* (up to rounding)
+// whatever policy iteration began from, and the tie-breaking rule below picks among the
+// optimal actions once, so that ties cannot make the same w yield different feature
+// expectations (the paper, Section 4.3).
 // Sweeps skip the states whose margin provably outlasts their successors' value growth
 // (value_growth.h; docs/solver.md), which leaves most of a late or warm sweep unread.
 //
 // Tie-breaking (Lee & Popovic 2010, Sections 4.1 and 4.3). Let tol = tie_tolerance *
-// max_e |w . Phi(e)| / (1 - gamma) (a bound on |V|); the actions whose Q(s, a) >= max_a' Q(s, a')
-// - tol are optimal. Among the policies that take only optimal actions, the solver returns the
+// max_e |w . Phi(e)| / (1 - gamma) (a bound on |V|); the actions whose Q*(s, a) >= V*(s) - tol
+// are optimal (Q* and V* of the optimum, not of the returned policy: the set does not depend
+// on the picks). Among the policies that take only optimal actions, the solver returns the
 // one whose feature expectations are lexicographically largest in feature_priority order
 // (features not listed follow in index order), from every state at once; equal in every
 // feature, the lowest action index. This is a vertex of the hull of the optimal policies' mu,
 // never a point between two. It is computed by solves restricted to the actions optimal so
 // far, one feature as the reward each, until no state has two candidates (lexicographic_ties.h):
-// without ties they cost nothing.
+// without ties they cost nothing. The returned values are that policy's own (exact), so they
+// may lie below V* by up to tol / (1 - gamma) where picks chain.
 //
 // Warm start: pass the previous solution (solve_into with warm = true) and iteration begins at
 // its policy; after a small change of w few sweeps are needed. The result is the same as a cold
-// solve. (Starting from the previous values lowered by a bound on the reward change would skip
-// the first evaluation, but those values steer the first sweep worse than exact ones: it costs
-// one sweep more than it saves, measured.)
+// solve's: the same policy, and values equal to the bit (evaluations of one policy graph agree
+// to the bit, policy_evaluation.h). (Starting from the previous values lowered by a bound on the
+// reward change would skip the first evaluation, but those values steer the first sweep worse than
+// exact ones: it costs one sweep more than it saves, measured.)
 //
 // Parallel: the reward pass and the improvement sweeps run on worker_count() threads, and so do
 // evaluations of 65,536 states or more (policy_evaluation.h).
@@ -69,7 +74,7 @@ struct Solution {
   int incremental_evaluations = 0;   // evaluations that re-valued only what switches changed
   int bitmap_sweeps = 0;             // sweeps that first read one bit per successor: grew or not
   int sweeps_without_margins = 0;    // early sweeps that found best edges only (no slack, ties)
-  int tie_rounds = 0;                // times tie-rule picks were applied and re-checked
+  int tie_rounds = 0;                // 1 when the tie rule's picks changed the policy, else 0
   int64_t tied_states = 0;           // states with two or more optimal actions (last round)
   int tie_solves = 0;                // restricted solves, one feature each (tie rule)
   int tie_evaluations = 0;           //   exact evaluations in them

@@ -276,8 +276,8 @@ Mdp near_tie_mdp(int64_t n, int actions, uint64_t seed) {
 
 TEST_CASE("near-ties at the tie tolerance, and below float precision, end in the rule's policy",
           "[solve]") {
-  // Tie-breaking picks move values by up to tol / (1 - gamma), which here turns other near-ties
-  // into switches: the solver re-checks its picks until a sweep agrees (tie_rounds).
+  // Q-values here differ by about the tie tolerance: iteration must still end at the optimum
+  // (switches for any gain above rounding), and the tie rule decide the states within tol.
   // Sweeps read the values as floats first (optimal_policy.cpp); where that cannot decide,
   // they read the doubles, as they must nearly everywhere here.
   const std::vector<double> w{1.0, 1.0};
@@ -309,7 +309,8 @@ TEST_CASE("near-ties at the tie tolerance, and below float precision, end in the
     const double tol = 1e-9 * compute_rewards(mdp, w, r) / (1 - mdp.gamma());
     CHECK(bellman_violations(mdp, w, sol, tol) == 0);
     CHECK(sol.states_rechecked > mdp.num_states() / 2);  // the exact reads really happen
-    CHECK(sol.tie_rounds > 0);  // the picks move values enough to matter (tie_rounds)
+    CHECK(sol.tied_states > 0);                          // the tie rule really decides states here
+    CHECK(sol.tie_solves > 0);
     const std::vector<double> w2{1.0, 1.02};
     REQUIRE(solve_into(mdp, w2, {}, ws, sol, true).ok());
     CHECK(bellman_violations(mdp, w2, sol, tol) == 0);
