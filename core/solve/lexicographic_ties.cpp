@@ -45,22 +45,30 @@ void optimal_candidates(const Mdp& mdp, const double* r, std::span<const double>
 
 // Fills every state's node with feature f's value on its action under ws.policy; returns the
 // largest |Phi_f| there and on the candidates' edges (the scale of feature f's values).
-double fill_feature_nodes(const Mdp& mdp, int f, TieWorkspace& ws) {
+// *same_graph: every successor is the one of the graph ws.evaluation last ordered; that graph's
+// nodes are `graph` (the solver's, whose order was copied) or, when null, ws.evaluation's own.
+double fill_feature_nodes(const Mdp& mdp, int f, const EvaluationWorkspace::Node* graph,
+                          TieWorkspace& ws, bool* same_graph) {
   EvaluationWorkspace::Node* node = ws.evaluation.nodes.data();
   const int32_t* policy = ws.policy.data();
   std::mutex mutex;
   double max_abs = 0.0;
+  bool same = true;
   parallel_for(0, mdp.num_states(), [&](int64_t b, int64_t e) {
     double local = 0.0;
+    bool local_same = true;
     for (int64_t s = b; s < e; ++s) {
       const EdgeId edge = mdp.first_edge(static_cast<StateId>(s)) + static_cast<EdgeId>(policy[s]);
       const double x = mdp.phi(edge)[f];
-      node[s].take(x, mdp.next(edge));
+      const bool kept = node[s].take(x, mdp.next(edge));
+      local_same &= graph != nullptr ? graph[s].succ == node[s].succ : kept;
       local = std::max(local, std::abs(x));
     }
     const std::lock_guard<std::mutex> lock(mutex);
     max_abs = std::max(max_abs, local);
+    same = same && local_same;
   });
+  *same_graph = same;
   for (size_t i = 0; i < ws.states.size(); ++i) {
     const EdgeId first = mdp.first_edge(ws.states[i]);
     for (uint32_t j = ws.offsets[i]; j < ws.offsets[i + 1]; ++j) {
@@ -78,15 +86,28 @@ double feature_q(const Mdp& mdp, int f, const TieWorkspace& ws, size_t i, uint32
 
 // Policy iteration on the MDP restricted to the candidates, with Phi_f as reward: switches a
 // tied state for a gain above `gain` (rounding level), so it ends; ws.values then hold the
-// restricted optimum. Returns the number of evaluations, or -1 when cancelled.
-int solve_restricted(const Mdp& mdp, int f, double gain, TieWorkspace& ws,
+// restricted optimum. The nodes hold Phi_f on ws.policy's edges; same_graph: the graph
+// ws.evaluation last ordered, so the first evaluation only values along that order. Only tied
+// states switch, so the evaluations after the first re-value only the states whose path
+// reaches a switch (evaluate_switched), up to an eighth of the states; the values are the same
+// to the bit as full evaluations'. Returns the number of evaluations, or -1 when cancelled.
+int solve_restricted(const Mdp& mdp, int f, double gain, bool same_graph, TieWorkspace& ws,
                      const std::atomic<bool>* cancel) {
+  const int64_t max_dirty = std::max<int64_t>(mdp.num_states() / 8, 1);
   int evaluations = 0;
-  for (int round = 0; round < 1000; ++round) {
-    if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return -1;
-    evaluate_gathered(mdp.gamma(), ws.values, ws.evaluation);
+  bool switched = true;
+  for (int round = 0; round < 1000 && switched; ++round) {
+    if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) {
+      for (const StateId s : ws.states) ws.evaluation.marks[s] = 0;
+      return -1;
+    }
+    if (round == 0) {
+      evaluate_refilled(mdp.gamma(), ws.values, ws.evaluation, same_graph);
+    } else if (evaluate_switched(mdp.gamma(), ws.values, ws.evaluation, max_dirty) < 0) {
+      (void)evaluate_gathered(mdp.gamma(), ws.values, ws.evaluation);
+    }
     ++evaluations;
-    bool switched = false;
+    switched = false;
     for (size_t i = 0; i < ws.states.size(); ++i) {
       const StateId s = ws.states[i];
       double best = kNone, current = kNone;
@@ -103,10 +124,10 @@ int solve_restricted(const Mdp& mdp, int f, double gain, TieWorkspace& ws,
         ws.policy[s] = best_action;
         const EdgeId edge = mdp.first_edge(s) + static_cast<EdgeId>(best_action);
         ws.evaluation.nodes[s].take(mdp.phi(edge)[f], mdp.next(edge));
+        ws.evaluation.marks[s] = 1;
         switched = true;
       }
     }
-    if (!switched) break;
   }
   return evaluations;
 }
@@ -142,7 +163,8 @@ void prune(const Mdp& mdp, int f, double tol_f, TieWorkspace& ws) {
 
 TieStats lexicographic_picks(const Mdp& mdp, const double* r, std::span<const double> values,
                              double tol, double tie_tolerance, std::span<const StateId> tied,
-                             const Policy& policy, const std::vector<int>& order, TieWorkspace& ws,
+                             const Policy& policy, const EvaluationWorkspace& graph,
+                             const std::vector<int>& order, TieWorkspace& ws,
                              std::vector<TiePick>& picks, const std::atomic<bool>* cancel) {
   TieStats stats;
   picks.clear();
@@ -155,15 +177,26 @@ TieStats lexicographic_picks(const Mdp& mdp, const double* r, std::span<const do
   ws.evaluation.prepare(n);
   ws.values.resize(n);
   ws.policy.assign(policy.begin(), policy.end());
+  // The first feature's graph is the policy's, which `graph` ordered: its order is copied.
+  const EvaluationWorkspace::Node* graph_nodes = nullptr;
+  if (graph.has_order && static_cast<int64_t>(graph.order.size()) == n) {
+    std::copy(graph.order.begin(), graph.order.end(), ws.evaluation.order.begin());
+    ws.evaluation.cycle_lengths = graph.cycle_lengths;
+    ws.evaluation.peeled = graph.peeled;
+    ws.evaluation.has_order = true;
+    graph_nodes = graph.nodes.data();
+  }
   for (const int f : order) {
-    const double max_abs = fill_feature_nodes(mdp, f, ws);
+    bool same_graph = false;
+    const double max_abs = fill_feature_nodes(mdp, f, graph_nodes, ws, &same_graph);
+    graph_nodes = nullptr;  // later features: the graph ws.evaluation itself ordered last
     ++stats.features_used;
     if (max_abs == 0.0) continue;  // Phi_f is 0 on every edge that matters: all tie
     const double tol_f = tie_tolerance * max_abs / (1.0 - mdp.gamma());
     // As the solver's own switches (optimal_policy.cpp): any gain above 1024 ulps of |V_f|.
     const double gain = std::min(
         tol_f, 1024 * std::numeric_limits<double>::epsilon() * max_abs / (1 - mdp.gamma()));
-    const int evaluations = solve_restricted(mdp, f, gain, ws, cancel);
+    const int evaluations = solve_restricted(mdp, f, gain, same_graph, ws, cancel);
     if (evaluations < 0) {
       stats.cancelled = true;
       return stats;

@@ -52,11 +52,15 @@ struct TieStats {
 
 // Picks for the states listed in `tied` (each state's margin under w within tol; others cannot
 // be tied), given values optimal for the edge rewards r (w . Phi; optimal up to rounding) and a
-// policy greedy in them. `order` is the full priority order of the features. Writes the picks
-// that differ from policy. cancel (may be null) is checked before every evaluation.
+// policy greedy in them. `graph` is the evaluation that valued `policy` (its order, if it has
+// one, and its nodes' successors describe policy's graph: the restricted solves reuse the order;
+// a graph that does not match is detected and peeled afresh). `order` is the full priority
+// order of the features. Writes the picks that differ from policy. cancel (may be null) is
+// checked before every evaluation.
 TieStats lexicographic_picks(const Mdp& mdp, const double* r, std::span<const double> values,
                              double tol, double tie_tolerance, std::span<const StateId> tied,
-                             const Policy& policy, const std::vector<int>& order, TieWorkspace& ws,
+                             const Policy& policy, const EvaluationWorkspace& graph,
+                             const std::vector<int>& order, TieWorkspace& ws,
                              std::vector<TiePick>& picks,
                              const std::atomic<bool>* cancel = nullptr);
 

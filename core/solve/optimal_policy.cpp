@@ -646,9 +646,9 @@ Status solve_into(const Mdp& mdp, std::span<const double> w, const SolveParams& 
       // tol / (1 - gamma); they are not improved on again (the rule's candidates are defined by
       // the optimum, not by the values the picks leave), only evaluated.
       const auto tt = Clock::now();
-      const TieStats tie_stats =
-          lexicographic_picks(mdp, r, solution.values, tol, params.tie_tolerance, ws.tied,
-                              solution.policy, priority, ws.tie, ws.picks, params.cancel);
+      const TieStats tie_stats = lexicographic_picks(
+          mdp, r, solution.values, tol, params.tie_tolerance, ws.tied, solution.policy,
+          ws.evaluation, priority, ws.tie, ws.picks, params.cancel);
       solution.tied_states = tie_stats.tied;
       solution.tie_solves += tie_stats.features_used;
       solution.tie_evaluations += tie_stats.evaluations;
