@@ -198,11 +198,13 @@ class StudioPreviewTest : public QObject {
     b.slider(QStringLiteral("normal"))->setValue(50);  // as the keyboard would
     b.on_box()->click();
     QCOMPARE(undo.count(), 4);
-    // Normal alone (playful's share 0): the normal style's unit weight vector.
+    // Normal alone (playful's share 0): the normal style's unit weight vector, and its policy
+    // (a warm re-solve gives the policy a cold solve of those weights gives).
     QTRY_VERIFY_WITH_TIMEOUT(settled(w) && w.preview()->current()->label.startsWith(
                                                QStringLiteral("blend of normal 100%, playful 0%")),
                              90000);
     QVERIFY(is_normal_alone(w.preview()->current()->weights));
+    QCOMPARE(w.preview()->current()->policy_hash, normal);
     // A drag of playful's slider: live, only the latest value queued behind the running solve,
     // and one undo step.
     const int sent = w.preview()->requests_sent();
@@ -216,16 +218,19 @@ class StudioPreviewTest : public QObject {
                              90000);
     QCOMPARE(w.preview()->requests_sent(), sent + 2);  // 10 at once, then 50; never 30
     const std::vector<double> blended = w.preview()->current()->weights;
+    const uint64_t blended_policy = w.preview()->current()->policy_hash;
     QVERIFY(!is_normal_alone(blended));
-    QVERIFY(w.preview()->current()->policy_hash != normal);  // the slider changed the policy
+    QVERIFY(blended_policy != normal);  // the slider changed the policy
     QCOMPARE(w.playback()->path(), w.preview()->current()->path);
     // Undo puts the slider back and the policy with it; redo brings the blend again.
     undo.undo();
     QCOMPARE(playful->value(), 0);
     QTRY_VERIFY_WITH_TIMEOUT(settled(w) && is_normal_alone(w.preview()->current()->weights), 90000);
+    QCOMPARE(w.preview()->current()->policy_hash, normal);
     undo.redo();
     QCOMPARE(playful->value(), 50);
     QTRY_VERIFY_WITH_TIMEOUT(settled(w) && w.preview()->current()->weights == blended, 90000);
+    QCOMPARE(w.preview()->current()->policy_hash, blended_policy);
     // Saved as a style: a new entry with the blend's weights, one undo step.
     QString error;
     QVERIFY2(b.save_as_style(QStringLiteral("careful play"), &error), qPrintable(error));
