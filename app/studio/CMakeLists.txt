@@ -16,7 +16,14 @@ add_library(styleirl_studio_lib STATIC
   drive_session.cpp
   drive_worker.cpp
   edit_examples.cpp
+  environment_edit_tool.cpp
+  environment_edits.cpp
+  environment_editor.cpp
+  environment_inspector.cpp
+  environment_picking.cpp
   environment_shapes.cpp
+  environment_templates.cpp
+  edit_environment.cpp
   environments_dock.cpp
   example_items.cpp
   examples_dock.cpp
@@ -33,6 +40,7 @@ add_library(styleirl_studio_lib STATIC
   main_window.cpp
   main_window_file.cpp
   main_window_menus.cpp
+  main_window_environment.cpp
   main_window_preview.cpp
   motion_controller.cpp
   motion_worker.cpp

@@ -95,6 +95,11 @@ QWidget* InspectorDock::make_settings_box() {
   return box;
 }
 
+void InspectorDock::add_panel(QWidget* panel) {
+  auto* layout = static_cast<QVBoxLayout*>(widget()->layout());
+  layout->insertWidget(layout->count() - 1, panel);
+}
+
 void InspectorDock::set_document(ProjectDocument* doc) {
   if (doc_) disconnect(doc_, nullptr, this, nullptr);
   doc_ = doc;

@@ -25,6 +25,9 @@ class InspectorDock : public QDockWidget {
   // Shows an entry's keys and values; an empty object clears the view.
   void show_item(const QString& title, const QJsonObject& json);
 
+  // Adds a panel between the entry's properties and the settings (the environment's editor).
+  void add_panel(QWidget* panel);
+
   QDoubleSpinBox* grid_cell_box() const { return grid_cell_; }
   QDoubleSpinBox* speed_box() const { return speed_; }
 

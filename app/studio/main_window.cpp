@@ -10,6 +10,7 @@
 #include "app/studio/change_settings.h"
 #include "app/studio/clip_browser_dock.h"
 #include "app/studio/drive_controller.h"
+#include "app/studio/environment_editor.h"
 #include "app/studio/environments_dock.h"
 #include "app/studio/examples_dock.h"
 #include "app/studio/inspector_dock.h"
@@ -42,6 +43,7 @@ MainWindow::MainWindow(QWidget* parent)
   create_actions();
   create_docks();
   create_preview();
+  create_environment_editor();
   create_menus();
   status_label_ = new QLabel(this);
   busy_ = new QProgressBar(this);
@@ -145,6 +147,7 @@ void MainWindow::set_document(std::unique_ptr<ProjectDocument> doc) {
     SectionDock* docks[] = {environments_dock_, examples_dock_, styles_dock_};
     docks[static_cast<int>(s)]->show_items(d->data().section(s));
   });
+  env_editor_->set_document(d);  // after the docks' refill: it shows its row again
   connect(d, &ProjectDocument::settings_changed, this, [this](const ProjectSettings& s) {
     const bool wander_changed =
         s.wander_seed != applied_.wander_seed || s.wander_clips != applied_.wander_clips;
@@ -175,6 +178,7 @@ void MainWindow::on_item_selected(int section, int row) {
   if (s == Section::examples) drive_->set_example(row);
   if (s == Section::environments) {
     drive_->set_environment(row);
+    env_editor_->set_environment(row);
     QStringList problems;
     Result<Environment> env = environment_of(items[row]);
     viewport_->set_environment(env ? shapes_of(*env)

@@ -25,6 +25,7 @@ namespace styleirl::studio {
 
 class ClipBrowserDock;
 class DriveController;
+class EnvironmentEditor;
 class EnvironmentsDock;
 class ExamplesDock;
 class InspectorDock;
@@ -73,6 +74,7 @@ class MainWindow : public QMainWindow {
   ClipBrowserDock* clip_browser() const { return clips_dock_; }
   DriveController* drive() const { return drive_; }
   LearningDock* learning() const { return learning_dock_; }
+  EnvironmentEditor* environment_editor() const { return env_editor_; }
   QString last_error() const { return last_error_; }
   QMessageBox* error_box() const { return error_box_; }
   void reset_layout();
@@ -88,6 +90,8 @@ class MainWindow : public QMainWindow {
   void create_docks();
   // The scenario preview's controller and dock, and their connections (main_window_preview.cpp).
   void create_preview();
+  // The environment editor and its inspector panel (main_window_environment.cpp).
+  void create_environment_editor();
   void add_overlay_actions(QMenu* view);
   void bind_preview(ProjectDocument* doc);
   void update_busy();
@@ -122,6 +126,7 @@ class MainWindow : public QMainWindow {
   UndoDock* undo_dock_ = nullptr;
   LearningDock* learning_dock_ = nullptr;
   LogDock* log_dock_ = nullptr;
+  EnvironmentEditor* env_editor_ = nullptr;
   QLabel* status_label_ = nullptr;
   QProgressBar* busy_ = nullptr;
   QByteArray default_state_;

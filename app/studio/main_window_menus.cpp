@@ -7,6 +7,7 @@
 #include "app/studio/blend_dock.h"
 #include "app/studio/clip_browser_dock.h"
 #include "app/studio/drive_controller.h"
+#include "app/studio/environment_editor.h"
 #include "app/studio/environments_dock.h"
 #include "app/studio/examples_dock.h"
 #include "app/studio/export_menu.h"
@@ -104,6 +105,7 @@ void MainWindow::create_menus() {
   edit->addActions({a.undo, a.redo});
   edit->addSeparator();
   edit->addActions({drive_->rename_example_action(), drive_->delete_example_action()});
+  env_editor_->fill_menu(menuBar()->addMenu(tr("E&nvironment")));
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* d : std::initializer_list<QDockWidget*>{
            environments_dock_, examples_dock_, styles_dock_, inspector_dock_, preview_dock_,

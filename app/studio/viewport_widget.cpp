@@ -74,7 +74,9 @@ render::Scene ViewportWidget::build_scene() const {
     const std::vector<Eigen::Vector3d> positions = playback_->world_positions();
     (void)builder.add_character(path->motion().skeleton, positions);
   }
-  return builder.take();
+  render::Scene scene = builder.take();
+  if (decorate_) decorate_(scene);
+  return scene;
 }
 
 void ViewportWidget::update_follow() {

@@ -8,6 +8,8 @@
 // click picks what is under the cursor (in logical pixels, so high-DPI screens pick what they
 // show). The follow camera keeps the character's root in view.
 
+#include <functional>
+
 #include <QElapsedTimer>
 #include <QOpenGLWidget>
 
@@ -40,6 +42,10 @@ class ViewportWidget : public QOpenGLWidget {
   void set_continuous(bool on);
   // Puts the camera's target on the character at once (after a seek, or for a screenshot).
   void snap_camera();
+  // Called on every frame's scene before it is drawn or picked (the environment editor's marks).
+  void set_scene_decorator(std::function<void(render::Scene&)> decorate) {
+    decorate_ = std::move(decorate);
+  }
 
  public slots:
   void set_environment(const styleirl::studio::EnvironmentShapes& shapes);
@@ -86,6 +92,7 @@ class ViewportWidget : public QOpenGLWidget {
   QPointF press_pos_, last_pos_;
   bool dragged_ = false;
   QElapsedTimer frame_timer_;
+  std::function<void(render::Scene&)> decorate_;
   QLabel* state_label_ = nullptr;  // the state overlay, a child widget over the GL picture
 };
 
