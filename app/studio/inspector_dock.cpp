@@ -6,6 +6,7 @@
 #include <QGroupBox>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QScrollArea>
 #include <QSpinBox>
 #include <QTreeWidget>
 #include <QVBoxLayout>
@@ -96,8 +97,18 @@ QWidget* InspectorDock::make_settings_box() {
 }
 
 void InspectorDock::add_panel(QWidget* panel) {
-  auto* layout = static_cast<QVBoxLayout*>(widget()->layout());
-  layout->insertWidget(layout->count() - 1, panel);
+  // The entry's properties, the panel and the settings scroll together, so that they never make
+  // the window taller than the screen.
+  QWidget* old = widget();
+  auto* layout = static_cast<QVBoxLayout*>(old->layout());
+  layout->insertWidget(1, panel);
+  item_view_->setMinimumHeight(110);
+  layout->addStretch(1);
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidget(old);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  setWidget(scroll);
 }
 
 void InspectorDock::set_document(ProjectDocument* doc) {

@@ -25,7 +25,7 @@ class InspectorDock : public QDockWidget {
   // Shows an entry's keys and values; an empty object clears the view.
   void show_item(const QString& title, const QJsonObject& json);
 
-  // Adds a panel between the entry's properties and the settings (the environment's editor).
+  // Adds a panel under the entry's properties, above the settings (the environment's editor).
   void add_panel(QWidget* panel);
 
   QDoubleSpinBox* grid_cell_box() const { return grid_cell_; }
