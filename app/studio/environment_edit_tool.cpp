@@ -11,13 +11,15 @@
 #include "app/studio/environment_editor.h"
 #include "app/studio/environment_picking.h"
 #include "app/studio/viewport_widget.h"
+#include "render/picking.h"
 
 namespace styleirl::studio {
 
 namespace {
 
-// Okabe-Ito vermillion for the starts, yellow for the selection, greys for edges.
-constexpr render::Rgb kStartColor{0.84f, 0.37f, 0.00f};
+// Near black for the starts (the Okabe-Ito colour no limb, path or region uses), yellow for the
+// selection, greys for edges.
+constexpr render::Rgb kStartColor{0.08f, 0.08f, 0.10f};
 constexpr render::Rgb kSelectionColor{0.95f, 0.90f, 0.25f};
 constexpr render::Rgb kEdgeColor{0.35f, 0.35f, 0.38f};
 constexpr render::Rgb kTileEdgeColor{0.55f, 0.55f, 0.58f};
@@ -91,7 +93,13 @@ bool EnvironmentEditor::mouse_press(QMouseEvent* e) {
     if (ground) place(placing_, ground->x(), ground->y());
     return true;
   }
-  const std::optional<EnvPick> hit = pick_environment(*env_, ray);
+  std::optional<EnvPick> hit = pick_environment(*env_, ray);
+  // The character in front of the item is the viewport's to pick (it names the joint).
+  const std::optional<render::Hit> front = render::pick(viewport_->build_scene(), ray);
+  if (hit && front && front->kind == render::HitKind::limb &&
+      front->distance < (hit->point - ray.origin).norm()) {
+    hit.reset();
+  }
   if (!hit) {
     empty_press_ = e->position();
     return false;
