@@ -1,9 +1,10 @@
 // Editing environments in the studio as a user does, under Xvfb: an obstacle dragged in the
-// viewport with the mouse (one undo step; undo puts it back, redo moves it again), deleted with
-// the Delete key, resized and raised in the inspector (a value core refuses gives one message
-// and changes nothing), a new environment of each scenario kind with its schedule edited, an
-// edit that blocks an example's path flags that example (kept, never dropped), and a save and
-// reopen that keeps the edit. With STYLEIRL_TEST_SHOTS=DIR the window is saved as PNGs there.
+// viewport with the mouse (one undo step; undo puts it back, redo moves it again), the goal
+// resized by Shift+drag, an obstacle deleted with the Delete key, resized and raised in the
+// inspector (a value core refuses gives one message and changes nothing), a new environment of
+// each scenario kind with its schedule edited, an edit that blocks an example's path flags that
+// example (kept, never dropped), and a save and reopen that keeps the edit. With
+// STYLEIRL_TEST_SHOTS=DIR the window is saved as PNGs there.
 
 #include <QAction>
 #include <QCheckBox>
@@ -129,6 +130,17 @@ class StudioEnvironmentTest : public QObject {
     QVERIFY2(said.contains(QStringLiteral("pillar east")), qPrintable(said));
     QCOMPARE(w.document()->data().environments.at(row).json, before);
     QCOMPARE(undo.count(), commands + 1);
+    // Shift+drag resizes: the goal's far corner follows the mouse, on the cells.
+    const QPoint corner = on_screen(w, {4.5f, 0.0f, 7.7f});
+    const QPoint wider = on_screen(w, {4.72f, 0.0f, 7.7f});
+    QTest::mousePress(w.viewport(), Qt::LeftButton, Qt::ShiftModifier, corner);
+    QCOMPARE(editor.selection(), (EnvItemRef{EnvPart::goal, 0}));
+    QTest::mouseMove(w.viewport(), wider);
+    QTest::mouseRelease(w.viewport(), Qt::LeftButton, Qt::ShiftModifier, wider);
+    QCOMPARE(undo.count(), commands + 2);
+    QCOMPARE(stored(w, row).goal->min_x, 3.4);
+    QCOMPARE(stored(w, row).goal->max_x, 4.8);
+    QCOMPARE(stored(w, row).goal->max_z, 7.8);
   }
 
   void deleteKeyRemovesTheSelectedItem() {
