@@ -72,6 +72,7 @@ bool EnvironmentEditor::eventFilter(QObject* watched, QEvent* event) {
         drag_.reset();
         drag_env_.reset();
         if (env_) show_shapes(*env_);
+        emit dragged();  // the inspector shows the numbers that stay
       } else if (placing_ != EnvPart::none) {
         placing_ = EnvPart::none;
         emit status(tr("Placing cancelled"));
@@ -139,6 +140,7 @@ bool EnvironmentEditor::mouse_move(QMouseEvent* e) {
                  g.max_z != s.max_z;
   drag_env_ = with_geometry(drag_->original, drag_->ref, g);
   show_shapes(*drag_env_);
+  emit dragged();
   return true;
 }
 

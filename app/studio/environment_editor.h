@@ -47,6 +47,10 @@ class EnvironmentEditor : public QObject {
   int row() const { return row_; }
   // The shown environment as core reads it; nothing when the entry does not parse.
   const std::optional<Environment>& environment() const { return env_; }
+  // What the viewport shows: the environment with a drag's item where the mouse has it.
+  const std::optional<Environment>& shown_environment() const {
+    return drag_env_ ? drag_env_ : env_;
+  }
   // The shown environment's entry as the project holds it (empty when none).
   QJsonObject document_json() const;
   EnvItemRef selection() const { return selection_; }
@@ -76,6 +80,8 @@ class EnvironmentEditor : public QObject {
 
  signals:
   void selection_changed(styleirl::studio::EnvItemRef ref);
+  // A drag moved the selected item (not pushed yet: shown_environment() has it).
+  void dragged();
   // The shown environment changed (another one, or an edit): the inspector shows it again.
   void environment_changed();
   // An edit that was refused, or an entry that cannot be edited.

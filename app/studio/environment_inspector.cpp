@@ -54,6 +54,7 @@ EnvironmentInspector::EnvironmentInspector(EnvironmentEditor* editor, QWidget* p
   connect(editor_, &EnvironmentEditor::environment_changed, this, &EnvironmentInspector::refresh);
   connect(editor_, &EnvironmentEditor::selection_changed, this,
           &EnvironmentInspector::show_selection);
+  connect(editor_, &EnvironmentEditor::dragged, this, &EnvironmentInspector::show_selection);
   refresh();
 }
 
@@ -162,7 +163,7 @@ void EnvironmentInspector::refresh() {
 }
 
 void EnvironmentInspector::show_selection() {
-  const std::optional<Environment>& env = editor_->environment();
+  const std::optional<Environment>& env = editor_->shown_environment();
   if (!env) return;
   updating_ = true;
   const EnvItemRef ref = editor_->selection();

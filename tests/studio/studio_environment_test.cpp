@@ -97,6 +97,8 @@ class StudioEnvironmentTest : public QObject {
     QCOMPARE(editor.selection(), (EnvItemRef{EnvPart::obstacle, 4}));
     for (int k = 1; k <= 5; ++k) QTest::mouseMove(w.viewport(), from + (to - from) * k / 5);
     QCOMPARE(undo.count(), commands);  // nothing pushed while dragging
+    auto* inspector = w.findChild<EnvironmentInspector*>();
+    QCOMPARE(inspector->field(EnvironmentInspector::kX)->value(), 5.3);  // the numbers follow
     shoot(w, QStringLiteral("environment_drag.png"));
     QTest::mouseRelease(w.viewport(), Qt::LeftButton, {}, to);
     QCOMPARE(undo.count(), commands + 1);  // the drag is one step
