@@ -6,6 +6,7 @@
 #include <QGroupBox>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QScrollArea>
 #include <QSpinBox>
 #include <QTreeWidget>
 #include <QVBoxLayout>
@@ -93,6 +94,21 @@ QWidget* InspectorDock::make_settings_box() {
     edit(kShadows, v ? tr("Show shadows") : tr("Hide shadows"), s);
   });
   return box;
+}
+
+void InspectorDock::add_panel(QWidget* panel) {
+  // The entry's properties, the panel and the settings scroll together, so that they never make
+  // the window taller than the screen.
+  QWidget* old = widget();
+  auto* layout = static_cast<QVBoxLayout*>(old->layout());
+  layout->insertWidget(1, panel);
+  item_view_->setMinimumHeight(110);
+  layout->addStretch(1);
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidget(old);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  setWidget(scroll);
 }
 
 void InspectorDock::set_document(ProjectDocument* doc) {
