@@ -10,6 +10,9 @@ add_library(styleirl_studio_lib STATIC
   change_learn_settings.cpp
   change_settings.cpp
   clip_browser_dock.cpp
+  compare_controller.cpp
+  compare_dock.cpp
+  compare_view.cpp
   demo_project.cpp
   distance_plot.cpp
   drive_controller.cpp
@@ -31,6 +34,7 @@ add_library(styleirl_studio_lib STATIC
   learning_dock_features.cpp
   log_dock.cpp
   main_window.cpp
+  main_window_compare.cpp
   main_window_file.cpp
   main_window_menus.cpp
   main_window_preview.cpp
@@ -45,6 +49,7 @@ add_library(styleirl_studio_lib STATIC
   project_document.cpp
   recording.cpp
   recording_log.cpp
+  refinement_tracker.cpp
   scenario_items.cpp
   scenario_worker.cpp
   section_dock.cpp

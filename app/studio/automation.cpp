@@ -13,6 +13,8 @@
 #include <QImage>
 #include <QTimer>
 
+#include "app/studio/compare_controller.h"
+#include "app/studio/compare_view.h"
 #include "app/studio/main_window.h"
 #include "app/studio/motion_controller.h"
 #include "app/studio/playback.h"
@@ -36,6 +38,9 @@ bool preview_ready(MainWindow& window, QString* error) {
   if (window.preview_dock()->style_name().isEmpty()) return window.playback()->path() != nullptr;
   if (p->busy()) return false;
   if (!p->last_error().isEmpty()) *error = p->last_error();
+  CompareController* c = window.compare();
+  if (c->enabled() && !c->last_error().isEmpty()) *error = c->last_error();
+  if (c->enabled() && !c->ready_for(p->current())) return false;
   return p->current() && window.playback()->path() == p->current()->path;
 }
 
@@ -93,6 +98,7 @@ void start_screenshot(MainWindow& window, const QString& path, double at) {
     window.playback()->pause();
     window.playback()->seek(at);
     window.viewport()->snap_camera();
+    window.compare_view()->snap_cameras();
     const QImage image = window.grab().toImage();
     if (!image.save(path, "PNG")) {
       fail(QApplication::translate("Automation", "%1: the screenshot cannot be written").arg(path));

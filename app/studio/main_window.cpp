@@ -42,6 +42,7 @@ MainWindow::MainWindow(QWidget* parent)
   create_actions();
   create_docks();
   create_preview();
+  create_compare();
   create_menus();
   status_label_ = new QLabel(this);
   busy_ = new QProgressBar(this);

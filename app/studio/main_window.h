@@ -24,6 +24,11 @@ class QProgressBar;
 namespace styleirl::studio {
 
 class ClipBrowserDock;
+class CompareController;
+class CompareDock;
+class CompareView;
+class RefinementTracker;
+struct BeforeAfter;
 class DriveController;
 class EnvironmentsDock;
 class ExamplesDock;
@@ -73,6 +78,9 @@ class MainWindow : public QMainWindow {
   ClipBrowserDock* clip_browser() const { return clips_dock_; }
   DriveController* drive() const { return drive_; }
   LearningDock* learning() const { return learning_dock_; }
+  CompareController* compare() const { return compare_; }
+  CompareDock* compare_dock() const { return compare_dock_; }
+  CompareView* compare_view() const { return compare_view_; }
   QString last_error() const { return last_error_; }
   QMessageBox* error_box() const { return error_box_; }
   void reset_layout();
@@ -91,6 +99,11 @@ class MainWindow : public QMainWindow {
   void add_overlay_actions(QMenu* view);
   void bind_preview(ProjectDocument* doc);
   void update_busy();
+  // Compare and the before/after of a refinement (main_window_compare.cpp).
+  void create_compare();
+  void bind_compare(ProjectDocument* doc);
+  void update_compare();
+  void show_before_after(const BeforeAfter& pair);
   void set_document(std::unique_ptr<ProjectDocument> doc);
   void update_title();
   void show_error(const QString& title, const QString& text);
@@ -121,6 +134,10 @@ class MainWindow : public QMainWindow {
   ClipBrowserDock* clips_dock_ = nullptr;
   UndoDock* undo_dock_ = nullptr;
   LearningDock* learning_dock_ = nullptr;
+  CompareController* compare_ = nullptr;
+  CompareDock* compare_dock_ = nullptr;
+  CompareView* compare_view_ = nullptr;
+  RefinementTracker* refinement_ = nullptr;
   LogDock* log_dock_ = nullptr;
   QLabel* status_label_ = nullptr;
   QProgressBar* busy_ = nullptr;

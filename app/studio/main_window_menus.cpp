@@ -6,6 +6,7 @@
 
 #include "app/studio/blend_dock.h"
 #include "app/studio/clip_browser_dock.h"
+#include "app/studio/compare_dock.h"
 #include "app/studio/drive_controller.h"
 #include "app/studio/environments_dock.h"
 #include "app/studio/examples_dock.h"
@@ -85,7 +86,8 @@ void MainWindow::create_actions() {
 }
 
 QList<QAction*> MainWindow::menu_actions() const {
-  return actions_->all() << drive_->record_action() << drive_->take_over_action();
+  return actions_->all() << drive_->record_action() << drive_->take_over_action()
+                         << compare_dock_->toggle_action();
 }
 
 void MainWindow::create_menus() {
@@ -113,6 +115,7 @@ void MainWindow::create_menus() {
   view->addAction(playback_bar_->toggleViewAction());
   view->addSeparator();
   view->addActions({a.follow, a.show_state});
+  view->addActions({compare_dock_->toggle_action(), compare_dock_->toggleViewAction()});
   add_overlay_actions(view);
   view->addAction(a.reset_layout);
   QMenu* play = menuBar()->addMenu(tr("&Playback"));

@@ -8,6 +8,7 @@
 
 #include "app/studio/blend_dock.h"
 #include "app/studio/clip_browser_dock.h"
+#include "app/studio/compare_controller.h"
 #include "app/studio/environments_dock.h"
 #include "app/studio/examples_dock.h"
 #include "app/studio/main_window.h"
@@ -87,12 +88,15 @@ void MainWindow::bind_preview(ProjectDocument* doc) {
   preview_dock_->set_document(doc);
   blend_dock_->set_document(doc);
   motion_->set_wander_enabled(doc->data().styles.isEmpty());
+  bind_compare(doc);
   // The section docks themselves are refreshed by set_document's connection.
   connect(doc, &ProjectDocument::section_changed, this, [this](Section s) {
     if (s == Section::styles) preview_dock_->refresh_styles();
   });
 }
 
-void MainWindow::update_busy() { busy_->setVisible(motion_->busy() || preview_->busy()); }
+void MainWindow::update_busy() {
+  busy_->setVisible(motion_->busy() || preview_->busy() || (compare_ && compare_->busy()));
+}
 
 }  // namespace styleirl::studio

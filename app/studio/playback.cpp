@@ -1,5 +1,8 @@
 #include "app/studio/playback.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace styleirl::studio {
 
 Playback::Playback(QObject* parent) : QObject(parent) {
@@ -33,7 +36,7 @@ void Playback::set_path(const ClipPathPtr& path, const QVector<int>& clips, cons
   path_ = path;
   clips_ = clips;
   label_ = label;
-  clock_.set_duration(path ? path->seconds() : 0.0);
+  clock_.set_duration(path ? std::max(path->seconds(), min_duration_) : 0.0);
   clock_.seek(0);
   emit path_changed();
   emit time_changed(clock_.time());
@@ -68,6 +71,13 @@ void Playback::seek(double seconds) {
   const double before = clock_.time();
   clock_.seek(seconds);
   wall_.restart();
+  if (clock_.time() != before) emit time_changed(clock_.time());
+}
+
+void Playback::set_min_duration(double seconds) {
+  min_duration_ = std::isfinite(seconds) ? std::max(seconds, 0.0) : 0.0;
+  const double before = clock_.time();
+  clock_.set_duration(path_ ? std::max(path_->seconds(), min_duration_) : 0.0);
   if (clock_.time() != before) emit time_changed(clock_.time());
 }
 

@@ -48,6 +48,9 @@ class Playback : public QObject {
   void set_speed(double speed);
   // At the end: wrap to the start (the default) or wait there (a recording still growing).
   void set_looping(bool on) { clock_.set_looping(on); }
+  // The clock runs at least this long (a longer take shown beside this one, in step: Compare);
+  // past its end the take holds its last pose. 0: the take's own length.
+  void set_min_duration(double seconds);
   void tick();
 
  signals:
@@ -59,6 +62,7 @@ class Playback : public QObject {
   ClipPathPtr path_;
   QVector<int> clips_;
   QString label_;
+  double min_duration_ = 0;
   QStringList library_names_;
   PlaybackClock clock_;
   QElapsedTimer wall_;

@@ -2,12 +2,14 @@
 
 #include <cstdio>
 
+#include <QAction>
 #include <QApplication>
 #include <QFileInfo>
 #include <QSurfaceFormat>
 #include <QTimer>
 
 #include "app/studio/automation.h"
+#include "app/studio/compare_dock.h"
 #include "app/studio/demo_project.h"
 #include "app/studio/drive_controller.h"
 #include "app/studio/main_window.h"
@@ -114,6 +116,16 @@ int run_studio(int argc, char** argv) {
                  qPrintable(names.join(QStringLiteral(", "))));
     return 2;
   }
+  if (!o.compare_style.empty() &&
+      !window.compare_dock()->select_b(QString::fromStdString(o.compare_style))) {
+    QStringList names;
+    for (const ProjectItem& e : window.document()->data().styles) names << e.name;
+    std::fprintf(stderr, "styleirl-studio: %s has no style called \"%s\" (it has: %s)\n",
+                 qPrintable(window.document()->display_name()), o.compare_style.c_str(),
+                 qPrintable(names.join(QStringLiteral(", "))));
+    return 2;
+  }
+  if (!o.compare_style.empty()) window.compare_dock()->toggle_action()->setChecked(true);
   window.show();
   window.drive()->start_input();
   if (o.recover || !automated) {

@@ -60,6 +60,7 @@ bool is_qt_option(const std::string& arg) {
 
 const char* studio_usage() {
   return "usage: styleirl-studio [PROJECT] [--environment NAME] [--preview-style NAME] "
+         "[--compare-style NAME] "
          "[--screenshot FILE [--at SECONDS]] [--bench-frames N] [--input-script FILE] "
          "[--recover] [--write-demo FILE] [Qt options]";
 }
@@ -87,6 +88,10 @@ ParsedOptions parse_studio_options(int argc, const char* const* argv) {
     } else if (arg == "--preview-style") {
       if (!value(o.preview_style) || o.preview_style.empty()) {
         return {{}, "--preview-style needs a NAME"};
+      }
+    } else if (arg == "--compare-style") {
+      if (!value(o.compare_style) || o.compare_style.empty()) {
+        return {{}, "--compare-style needs a NAME"};
       }
     } else if (arg == "--write-demo") {
       if (!value(o.write_demo) || o.write_demo.empty()) return {{}, "--write-demo needs a FILE"};
