@@ -279,6 +279,13 @@ target_link_libraries(styleirl_studio_export_tests PRIVATE nlohmann_json::nlohma
 target_compile_definitions(styleirl_studio_export_tests PRIVATE
   STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Compare (issue 17) and the before/after of a refinement (issue 18).
+studio_gui_tests(styleirl_studio_compare_tests studio/compare_test.cpp
+  bothStylesPlayInStepOnWorkers theSameStyleAgreesAndSwapAndStartReSolve
+  beforeAndAfterARefinement)
+target_compile_definitions(styleirl_studio_compare_tests PRIVATE
+  STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Drive mode and recording (issue 18): keyboard, virtual gamepad, input script, unplug, and a
 # child studio killed mid-recording and recovered.
 studio_gui_tests(styleirl_studio_drive_tests studio/drive_test.cpp
