@@ -286,6 +286,12 @@ studio_gui_tests(styleirl_studio_compare_tests studio/compare_test.cpp
 target_compile_definitions(styleirl_studio_compare_tests PRIVATE
   STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Trimming and splitting examples in the Examples dock (issue 18).
+studio_gui_tests(styleirl_studio_example_edit_tests studio/example_edit_test.cpp
+  trimAndSplitThroughTheDock anExampleOfAnotherEnvironmentWaitsForItsMdp)
+target_compile_definitions(styleirl_studio_example_edit_tests PRIVATE
+  STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Drive mode and recording (issue 18): keyboard, virtual gamepad, input script, unplug, and a
 # child studio killed mid-recording and recovered.
 studio_gui_tests(styleirl_studio_drive_tests studio/drive_test.cpp

@@ -21,6 +21,7 @@ add_library(styleirl_studio_lib STATIC
   edit_examples.cpp
   environment_shapes.cpp
   environments_dock.cpp
+  example_edit_panel.cpp
   example_items.cpp
   examples_dock.cpp
   export_menu.cpp
@@ -35,6 +36,7 @@ add_library(styleirl_studio_lib STATIC
   log_dock.cpp
   main_window.cpp
   main_window_compare.cpp
+  main_window_examples.cpp
   main_window_file.cpp
   main_window_menus.cpp
   main_window_preview.cpp

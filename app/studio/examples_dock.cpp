@@ -1,6 +1,7 @@
 #include "app/studio/examples_dock.h"
 
 #include <QJsonArray>
+#include <QVBoxLayout>
 
 namespace styleirl::studio {
 
@@ -25,6 +26,17 @@ bool ExamplesDock::set_replays(const QMap<QString, QString>& replays) {
     replays_[it.key()] = it.value();
   }
   return changed;
+}
+
+void ExamplesDock::set_edit_panel(QWidget* panel) {
+  QWidget* list = widget();
+  auto* body = new QWidget(this);
+  auto* layout = new QVBoxLayout(body);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  layout->addWidget(list, 1);
+  layout->addWidget(panel);
+  setWidget(body);
 }
 
 QString ExamplesDock::empty_text() const { return tr("No examples yet"); }

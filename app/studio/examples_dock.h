@@ -16,6 +16,8 @@ class ExamplesDock : public SectionDock {
   // else why not); an example that no longer replays is flagged, never dropped. True when it
   // changed what the dock shows (then show_items again).
   bool set_replays(const QMap<QString, QString>& replays);
+  // Puts panel (the trim and split controls) under the list.
+  void set_edit_panel(QWidget* panel);
 
  protected:
   QString detail(const ProjectItem& item) const override;

@@ -43,6 +43,7 @@ MainWindow::MainWindow(QWidget* parent)
   create_docks();
   create_preview();
   create_compare();
+  create_example_panel();
   create_menus();
   status_label_ = new QLabel(this);
   busy_ = new QProgressBar(this);

@@ -31,6 +31,7 @@ class RefinementTracker;
 struct BeforeAfter;
 class DriveController;
 class EnvironmentsDock;
+class ExampleEditPanel;
 class ExamplesDock;
 class InspectorDock;
 class LearningDock;
@@ -81,6 +82,7 @@ class MainWindow : public QMainWindow {
   CompareController* compare() const { return compare_; }
   CompareDock* compare_dock() const { return compare_dock_; }
   CompareView* compare_view() const { return compare_view_; }
+  ExampleEditPanel* example_panel() const { return example_panel_; }
   QString last_error() const { return last_error_; }
   QMessageBox* error_box() const { return error_box_; }
   void reset_layout();
@@ -104,6 +106,8 @@ class MainWindow : public QMainWindow {
   void bind_compare(ProjectDocument* doc);
   void update_compare();
   void show_before_after(const BeforeAfter& pair);
+  // Trim and split under the examples list (main_window_examples.cpp).
+  void create_example_panel();
   void set_document(std::unique_ptr<ProjectDocument> doc);
   void update_title();
   void show_error(const QString& title, const QString& text);
@@ -138,6 +142,7 @@ class MainWindow : public QMainWindow {
   CompareDock* compare_dock_ = nullptr;
   CompareView* compare_view_ = nullptr;
   RefinementTracker* refinement_ = nullptr;
+  ExampleEditPanel* example_panel_ = nullptr;
   LogDock* log_dock_ = nullptr;
   QLabel* status_label_ = nullptr;
   QProgressBar* busy_ = nullptr;

@@ -9,6 +9,7 @@
 #include "app/studio/compare_dock.h"
 #include "app/studio/compare_view.h"
 #include "app/studio/drive_controller.h"
+#include "app/studio/example_edit_panel.h"
 #include "app/studio/learning_dock.h"
 #include "app/studio/main_window.h"
 #include "app/studio/motion_controller.h"
@@ -94,6 +95,7 @@ void MainWindow::show_before_after(const BeforeAfter& pair) {
 
 void MainWindow::bind_compare(ProjectDocument* doc) {
   compare_dock_->set_document(doc);
+  example_panel_->set_document(doc);  // the trim and split panel (main_window_examples.cpp)
   refinement_->clear();
   auto apply = [this](const ProjectSettings& s) {
     compare_view_->viewport_b()->set_grid_cell(s.grid_cell_m);
