@@ -323,6 +323,13 @@ set_tests_properties("studio: binary refuses an unknown preview style" PROPERTIE
                      RESOURCE_LOCK xvfb
                      ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/studio_config"
                      PASS_REGULAR_EXPRESSION "no style called \"moonwalk\" \\(it has: normal, playful, watchful, procrastinating, relaxed, scared, backward, run, walk\\)\nexit=2\n$")
+add_test(NAME "studio: binary refuses an unknown compare style"
+         COMMAND sh -c "$0 -a -s '-screen 0 1600x1000x24' $1 --compare-style moonwalk --screenshot x.png 2>&1; echo exit=$?"
+                 ${STYLEIRL_XVFB_RUN} $<TARGET_FILE:styleirl-studio>)
+set_tests_properties("studio: binary refuses an unknown compare style" PROPERTIES LABELS studio
+                     RESOURCE_LOCK xvfb
+                     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/studio_config"
+                     PASS_REGULAR_EXPRESSION "no style called \"moonwalk\" \\(it has: normal, playful, watchful, procrastinating, relaxed, scared, backward, run, walk\\)\nexit=2\n$")
 add_test(NAME "studio: binary names a corrupt project and exits 1"
          COMMAND sh -c "printf '{\"format\": ' > $2 && $0 -a -s '-screen 0 1600x1000x24' $1 $2 --screenshot x.png 2>&1; echo exit=$?"
                  ${STYLEIRL_XVFB_RUN} $<TARGET_FILE:styleirl-studio>

@@ -75,6 +75,7 @@ void CompareController::follow(const PreviewRequest& a) {
 }
 
 void CompareController::clear() {
+  set_enabled(false);
   b_->clear();
   a_.reset();
   style_.reset();

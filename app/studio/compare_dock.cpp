@@ -162,6 +162,22 @@ void CompareDock::show_a(const QString& style) {
   if (!compare_->style()) pick_default_b();
 }
 
+void CompareDock::fit_scenario(const QString& scenario) {
+  const std::optional<CompareStyle>& b = compare_->style();
+  if (!doc_ || !b || QString::fromStdString(b->style.scenario) == scenario) return;
+  const QString a = a_->currentData().toString();
+  QString fallback;
+  for (const ProjectItem& s : doc_->data().styles) {
+    if (s.json.value(QLatin1String("scenario")).toString() != scenario) continue;
+    if (s.name != a) {
+      select_b(s.name);
+      return;
+    }
+    fallback = s.name;
+  }
+  if (!fallback.isEmpty()) select_b(fallback);  // the scenario's only style: the same on both
+}
+
 void CompareDock::choose_b() {
   const int i = b_->currentIndex();
   if (i < 0) return;

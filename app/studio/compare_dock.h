@@ -43,6 +43,8 @@ class CompareDock : public QDockWidget {
   bool select_b(const QString& label);
   // The preview's style changed (A); empty for a blend.
   void show_a(const QString& style);
+  // The preview is of this scenario kind: B takes a style of it when its own is of another.
+  void fit_scenario(const QString& scenario);
   // The project's styles or the snapshots changed: the lists again, the choices kept.
   void refresh();
   // What the two sides show now (either may be null while it is solving).

@@ -37,10 +37,13 @@ void MainWindow::create_compare() {
     compare_->set_library(m ? m->scenario_clips : nullptr);
     compare_view_->playback_b()->set_library_names(m ? m->clip_names : QStringList());
   });
-  // B follows every request of the preview: its environment, start and examples.
-  connect(preview_, &PreviewController::request_preview, compare_, &CompareController::follow);
-  connect(preview_, &PreviewController::request_preview, compare_dock_,
-          [this](const PreviewRequest& r) { compare_dock_->show_a(r.style); });
+  // B follows every request of the preview: its environment, start and examples (a style of
+  // the environment's scenario when B's is of another).
+  connect(preview_, &PreviewController::request_preview, compare_, [this](const PreviewRequest& r) {
+    compare_dock_->show_a(r.style);
+    compare_dock_->fit_scenario(r.environment.json.value(QLatin1String("scenario")).toString());
+    compare_->follow(r);
+  });
   connect(compare_dock_, &CompareDock::style_a_chosen, preview_dock_, &PreviewDock::select_style);
   connect(compare_, &CompareController::enabled_changed, compare_view_,
           &CompareView::set_comparing);
