@@ -282,7 +282,7 @@ target_compile_definitions(styleirl_studio_export_tests PRIVATE
 # Compare (issue 17) and the before/after of a refinement (issue 18).
 studio_gui_tests(styleirl_studio_compare_tests studio/compare_test.cpp
   bothStylesPlayInStepOnWorkers theSameStyleAgreesAndSwapAndStartReSolve
-  beforeAndAfterARefinement)
+  bFollowsTheEnvironmentToAnotherScenario beforeAndAfterARefinement)
 target_compile_definitions(styleirl_studio_compare_tests PRIVATE
   STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -98,8 +98,9 @@ void CompareView::show_b(const PreviewResultPtr& b) {
     b_view_->set_environment(shapes_of(b->mdp->environment()));
   }
   b_view_->set_preview(b);
-  b_playback_->set_path(b ? b->path : nullptr, b ? b->clips : QVector<int>(),
-                        b ? b->label : QString());
+  const bool shown = b && a_is_preview_;
+  b_playback_->set_path(shown ? b->path : nullptr, shown ? b->clips : QVector<int>(),
+                        shown ? b->label : QString());
   update_duration();
   sync_time();
 }
@@ -107,7 +108,12 @@ void CompareView::show_b(const PreviewResultPtr& b) {
 void CompareView::set_a_is_preview(bool on) {
   if (on == a_is_preview_) return;
   a_is_preview_ = on;
+  // Beside a recording or a clip from the browser B has nothing to match: it waits, empty.
+  const bool shown = on && b_;
+  b_playback_->set_path(shown ? b_->path : nullptr, shown ? b_->clips : QVector<int>(),
+                        shown ? b_->label : QString());
   update_duration();
+  sync_time();
 }
 
 void CompareView::update_duration() {

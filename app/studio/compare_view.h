@@ -33,6 +33,7 @@ class CompareView : public QWidget {
   CompareView(ViewportWidget* main, Playback* main_playback, QWidget* parent = nullptr);
 
   bool comparing() const { return comparing_; }
+  bool a_is_preview() const { return a_is_preview_; }
   ViewportWidget* viewport_b() const { return b_view_; }
   Playback* playback_b() const { return b_playback_; }
   QString header_a() const;

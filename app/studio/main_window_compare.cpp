@@ -68,6 +68,7 @@ void MainWindow::create_compare() {
   connect(playback_, &Playback::path_changed, this, [this] {
     const PreviewResultPtr& a = preview_->current();
     compare_view_->set_a_is_preview(a && playback_->path() == a->path);
+    update_compare();
   });
   // While a take plays, B's solver leaves the renderer its share too.
   connect(playback_, &Playback::playing_changed, compare_, [this](bool playing) {
@@ -119,6 +120,8 @@ void MainWindow::update_compare() {
   QString header;
   if (!compare_->style()) {
     header = tr("B · choose a style in the Compare dock");
+  } else if (!compare_view_->a_is_preview()) {
+    header = tr("B · %1: shown beside the preview only").arg(compare_->style()->label);
   } else if (!compare_->last_error().isEmpty()) {
     header = tr("B · %1: %2").arg(compare_->style()->label, compare_->last_error());
   } else if (compare_->busy() || !b_ready) {

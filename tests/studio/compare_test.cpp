@@ -86,7 +86,8 @@ class CompareTest : public QObject {
   QTemporaryDir dir_;
   std::unique_ptr<MainWindow> window_;
 
-  // The small map, two scripted examples, and the demo project's map styles normal and playful.
+  // The small map and navigation, two scripted examples, and the demo project's map styles
+  // normal and playful and navigation styles walk and run.
   MainWindow* open() {
     qputenv("STYLEIRL_RECOVERY_DIR", dir_.filePath(QStringLiteral("recovery")).toUtf8());
     auto lib = styleirl::testing::starter_clips();
@@ -95,12 +96,13 @@ class CompareTest : public QObject {
     if (!m) return nullptr;
     ProjectData d = new_project(QString::fromStdString(assets_dir() + "/motions"));
     d.environments.push_back(environment_item(styleirl::testing::small_map()));
+    d.environments.push_back(environment_item(styleirl::testing::small_navigation()));
     for (const ScenarioExample& e : scripted_examples(**m, 2))
       d.examples.push_back(example_item(e));
     const ProjectRead demo =
         read_project(QString::fromStdString(assets_dir() + "/projects/demo.styleirl"));
     if (!demo.ok) return nullptr;
-    for (const char* name : {"normal", "playful"}) {
+    for (const char* name : {"normal", "playful", "walk", "run"}) {
       const ProjectItem* s = style_item(demo.data, QLatin1String(name));
       if (!s) return nullptr;
       d.styles.push_back(*s);
@@ -231,6 +233,24 @@ class CompareTest : public QObject {
             before->trajectory.steps.front().state);
   }
 
+  void bFollowsTheEnvironmentToAnotherScenario() {
+    MainWindow* w = open();
+    QVERIFY(w);
+    w->compare_dock()->toggle_action()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(both_ready(*w), 120000);
+    QCOMPARE(w->compare()->current()->label, QStringLiteral("playful in small_map"));
+    // Navigation: the preview takes its first style, B another of the same scenario.
+    QVERIFY(w->select_environment(QStringLiteral("small_navigation")));
+    QTRY_VERIFY_WITH_TIMEOUT(
+        both_ready(*w) && w->preview()->current()->environment == "small_navigation", 120000);
+    QCOMPARE(w->preview()->current()->label, QStringLiteral("walk in small_navigation"));
+    QCOMPARE(w->compare()->current()->label, QStringLiteral("run in small_navigation"));
+    QVERIFY(w->compare()->last_error().isEmpty());
+    QVERIFY(w->preview()->current()->policy_hash != w->compare()->current()->policy_hash);
+    QCOMPARE(w->playback()->clock().duration(), std::max(w->preview()->current()->path->seconds(),
+                                                         w->compare()->current()->path->seconds()));
+  }
+
   void beforeAndAfterARefinement() {
     MainWindow* w = open();
     QVERIFY(w);
@@ -265,8 +285,7 @@ class CompareTest : public QObject {
                 QStringLiteral("mine (before refinement)")) >= 0);
 
     // Take over, record a correction, and Learn (cold): the style taken over is the before.
-    w->compare_dock()->toggle_action()->trigger();
-    QVERIFY(!w->compare()->enabled());
+    // Beside a recording B shows nothing (there is no preview to match).
     QVERIFY(w->preview_dock()->select_style(QStringLiteral("playful")));
     DriveController* d = w->drive();
     d->prepare();
@@ -277,6 +296,8 @@ class CompareTest : public QObject {
     v->setFocus();
     QTest::keyClick(v, Qt::Key_R);
     QTRY_VERIFY_WITH_TIMEOUT(d->recording(), 30000);
+    QTRY_VERIFY(w->compare_view()->header_b().contains(QStringLiteral("beside the preview only")));
+    QVERIFY(!w->compare_view()->playback_b()->path());
     QTest::keyPress(v, Qt::Key_W);
     QTRY_VERIFY_WITH_TIMEOUT(d->session()->recording()->steps().size() >= 4, 60000);
     QTest::keyRelease(v, Qt::Key_W);
