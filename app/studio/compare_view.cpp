@@ -79,6 +79,7 @@ void CompareView::set_comparing(bool on) {
   comparing_ = on;
   a_header_->setVisible(on);
   b_pane_->setVisible(on);
+  update_cross_paths();
   if (on) {
     sync_toggles();
     b_view_->set_follow(a_view_->follow());
@@ -102,7 +103,28 @@ void CompareView::show_b(const PreviewResultPtr& b) {
   b_playback_->set_path(shown ? b->path : nullptr, shown ? b->clips : QVector<int>(),
                         shown ? b->label : QString());
   update_duration();
+  update_cross_paths();
   sync_time();
+}
+
+void CompareView::show_a(const PreviewResultPtr& a) {
+  if (a == a_) return;
+  a_ = a;
+  update_cross_paths();
+}
+
+void CompareView::update_cross_paths() {
+  const bool on = comparing_ && a_ && b_ && a_->mdp && b_->mdp &&
+                  a_->environment == b_->environment && a_->mdp->kind() == ScenarioKind::kMap &&
+                  a_->root_path.size() > 1 && b_->root_path.size() > 1 &&
+                  a_view_->overlays().controller_path;
+  std::vector<render::FloorPath> in_a, in_b;
+  if (on) {
+    in_a.push_back(render::FloorPath{b_->root_path, kCompareRgbB, 0.04f});
+    in_b.push_back(render::FloorPath{a_->root_path, kCompareRgbA, 0.04f});
+  }
+  a_view_->set_extra_paths(in_a);
+  b_view_->set_extra_paths(in_b);
 }
 
 void CompareView::set_a_is_preview(bool on) {
@@ -141,6 +163,7 @@ void CompareView::sync_toggles() {
   if (a.example_paths != b.example_paths || a.controller_path != b.controller_path ||
       a.value_map != b.value_map) {
     b_view_->set_overlays(a);
+    update_cross_paths();
   }
   if (a_view_->show_state() != b_view_->show_state())
     b_view_->set_show_state(a_view_->show_state());

@@ -7,11 +7,13 @@
 // window playback's time on every change, and the window's clock runs as long as the longer
 // of the two takes (the shorter one waits at its end), so play, pause, step, scrub and speed
 // move both in step. The two cameras keep one view: an orbit or zoom in either pane turns
-// both; each follows its own character (when following is off, both look at one spot).
+// both; each follows its own character (when following is off, both look at one spot). On a map
+// each pane also draws the other side's controller path, thin and in the other side's colour.
 
 #include <QWidget>
 
 #include "app/studio/scenario_worker.h"
+#include "render/scene.h"
 
 class QLabel;
 class QSplitter;
@@ -24,6 +26,8 @@ class ViewportWidget;
 // The two sides' colours (Okabe-Ito blue and vermillion) as #rrggbb.
 inline constexpr const char* kCompareColorA = "#0072b2";
 inline constexpr const char* kCompareColorB = "#d55e00";
+inline constexpr render::Rgb kCompareRgbA{0.00f, 0.45f, 0.70f};
+inline constexpr render::Rgb kCompareRgbB{0.84f, 0.37f, 0.00f};
 
 class CompareView : public QWidget {
   Q_OBJECT
@@ -52,6 +56,9 @@ class CompareView : public QWidget {
   // Whether the window's playback shows the preview (B only plays beside a preview, not beside
   // a recording or a clip from the browser).
   void set_a_is_preview(bool on);
+  // A's result (the preview's): on a map each pane also draws the other side's controller path,
+  // thinner and in the other side's colour, so where the two part shows in both.
+  void show_a(const styleirl::studio::PreviewResultPtr& a);
 
  private:
   void sync_time();
@@ -59,6 +66,7 @@ class CompareView : public QWidget {
   // B shows the overlays and the state label as the window's viewport does.
   void sync_toggles();
   void update_duration();
+  void update_cross_paths();
 
   ViewportWidget* a_view_;
   Playback* a_playback_;
@@ -67,7 +75,7 @@ class CompareView : public QWidget {
   QSplitter* splitter_;
   QWidget* b_pane_;
   QLabel *a_header_, *b_header_;
-  PreviewResultPtr b_;
+  PreviewResultPtr a_, b_;
   bool comparing_ = false, a_is_preview_ = false;
   // The view both cameras were last given.
   float yaw_ = 0, pitch_ = 0, distance_ = 0;

@@ -116,6 +116,7 @@ void MainWindow::update_compare() {
   const PreviewResultPtr& a = preview_->current();
   const PreviewResultPtr& b = compare_->current();
   const bool b_ready = compare_->ready_for(a);
+  compare_view_->show_a(a);
   compare_view_->set_header_a(a ? tr("A · %1").arg(a->label) : tr("A · the preview"));
   QString header;
   if (!compare_->style()) {

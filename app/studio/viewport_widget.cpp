@@ -70,6 +70,8 @@ render::Scene ViewportWidget::build_scene() const {
   if (preview_ && playback_->path() == preview_->path) {
     add_preview_overlays(*preview_, overlays_, builder);
   }
+  for (const render::FloorPath& p : extra_paths_)
+    (void)builder.add_path(p.points, p.color, p.width);
   if (const ClipPathPtr& path = playback_->path()) {
     const std::vector<Eigen::Vector3d> positions = playback_->world_positions();
     (void)builder.add_character(path->motion().skeleton, positions);
@@ -143,6 +145,11 @@ void ViewportWidget::set_preview(const PreviewResultPtr& preview) {
 
 void ViewportWidget::set_overlays(const OverlayToggles& toggles) {
   overlays_ = toggles;
+  update();
+}
+
+void ViewportWidget::set_extra_paths(const std::vector<render::FloorPath>& paths) {
+  extra_paths_ = paths;
   update();
 }
 

@@ -51,6 +51,8 @@ class ViewportWidget : public QOpenGLWidget {
   // The preview whose paths, values and state the overlays show while its take plays.
   void set_preview(const styleirl::studio::PreviewResultPtr& preview);
   void set_overlays(const styleirl::studio::OverlayToggles& toggles);
+  // Paths drawn on the floor beside the preview's (Compare: the other side's controller path).
+  void set_extra_paths(const std::vector<render::FloorPath>& paths);
 
  public:
   const OverlayToggles& overlays() const { return overlays_; }
@@ -81,6 +83,7 @@ class ViewportWidget : public QOpenGLWidget {
   EnvironmentShapes shapes_;
   PreviewResultPtr preview_;
   OverlayToggles overlays_;
+  std::vector<render::FloorPath> extra_paths_;
   double grid_cell_ = 0.5;
   bool shadows_ = true, follow_ = true, show_state_ = false, continuous_ = false, snap_ = true;
   QPointF press_pos_, last_pos_;

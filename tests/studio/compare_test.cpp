@@ -63,6 +63,20 @@ const ProjectItem* style_item(const ProjectData& d, const QString& name) {
   return nullptr;
 }
 
+// Pixels of B's vermillion (the other side's path in A's pane): red over green as 0.44 is, far
+// from the orange limbs' 0.69.
+int vermillion_pixels(const QImage& image) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      const double g = c.green() / std::max(1.0, static_cast<double>(c.red()));
+      if (c.red() > 120 && c.blue() < 70 && g > 0.3 && g < 0.55) ++n;
+    }
+  }
+  return n;
+}
+
 // A Learn's outcome with these weights (over the scenario's features), as the learner gives it.
 LearnOutcome outcome(const StyleEntry& like, bool warm) {
   LearnOutcome o;
@@ -189,6 +203,16 @@ class CompareTest : public QObject {
     const ColourCount in_b = count_limb_colours(w->compare_view()->viewport_b()->grabFramebuffer());
     QVERIFY2(in_a.left > 50 && in_a.right > 50, "A's character is drawn");
     QVERIFY2(in_b.left > 50 && in_b.right > 50, "B's character is drawn");
+    // A's pane draws B's controller path in B's colour, with the controller-path overlay only.
+    const int with_path = vermillion_pixels(w->viewport()->grabFramebuffer());
+    QVERIFY2(with_path > 30, qPrintable(QString::number(with_path)));
+    OverlayToggles off = w->viewport()->overlays();
+    off.controller_path = false;
+    w->viewport()->set_overlays(off);
+    QTRY_VERIFY(!w->compare_view()->viewport_b()->overlays().controller_path);
+    QVERIFY(vermillion_pixels(w->viewport()->grabFramebuffer()) < with_path / 10);
+    off.controller_path = true;
+    w->viewport()->set_overlays(off);
     // One view: an orbit in B turns A too.
     w->compare_view()->viewport_b()->camera().orbit(0.4f, 0.0f);
     w->compare_view()->viewport_b()->update();
