@@ -208,7 +208,8 @@ catch_discover_tests(styleirl_render_tests TEST_PREFIX "render: " PROPERTIES LAB
 # Xvfb (24-bit, 1600x1000; Qt's offscreen platform has no OpenGL), one at a time so that no two
 # xvfb-run pick the same display.
 add_executable(styleirl_studio_tests studio/project_file_test.cpp studio/playback_test.cpp
-  studio/recording_test.cpp studio/scenario_preview_test.cpp studio/learn_settings_test.cpp)
+  studio/recording_test.cpp studio/scenario_preview_test.cpp studio/learn_settings_test.cpp
+  studio/compare_controller_test.cpp)
 target_link_libraries(styleirl_studio_tests PRIVATE styleirl_studio_lib styleirl_catch_main)
 target_compile_definitions(styleirl_studio_tests PRIVATE STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 styleirl_warnings(styleirl_studio_tests)
