@@ -1,5 +1,8 @@
 #include "app/studio/compare_dock.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <QAction>
 #include <QComboBox>
 #include <QFormLayout>
@@ -56,6 +59,44 @@ QString comparison_summary(const PreviewResult& a, const PreviewResult& b) {
   return CompareDock::tr("The policies differ; the paths part at clip %1 (%2 s).")
       .arg(*k + 1)
       .arg(t, 0, 'f', 1);
+}
+
+namespace {
+
+std::vector<double> discounted_sums(const PreviewResult& r) {
+  const Mdp& m = r.mdp->mdp();
+  std::vector<double> sums(static_cast<size_t>(m.num_features()), 0.0);
+  double g = 1;
+  for (const Step& s : r.trajectory.steps) {
+    const std::span<const float> phi = m.phi(m.first_edge(s.state) + s.action);
+    for (size_t k = 0; k < sums.size(); ++k) sums[k] += g * phi[k];
+    g *= m.gamma();
+  }
+  return sums;
+}
+
+}  // namespace
+
+QStringList feature_differences(const PreviewResult& a, const PreviewResult& b, int count) {
+  // The two sides' MDPs are built by their own workers: alike when the environment is.
+  if (!a.mdp || !b.mdp || a.environment != b.environment ||
+      a.mdp->features().size() != b.mdp->features().size()) {
+    return {};
+  }
+  const std::vector<double> sa = discounted_sums(a), sb = discounted_sums(b);
+  std::vector<size_t> order(sa.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(),
+            [&](size_t i, size_t j) { return std::abs(sa[i] - sb[i]) > std::abs(sa[j] - sb[j]); });
+  QStringList lines;
+  for (size_t k : order) {
+    if (static_cast<int>(lines.size()) >= count || std::abs(sa[k] - sb[k]) < 0.005) break;
+    lines << QStringLiteral("%1  %2 | %3")
+                 .arg(QString::fromStdString(a.mdp->features()[k].name))
+                 .arg(sa[k], 0, 'f', 2)
+                 .arg(sb[k], 0, 'f', 2);
+  }
+  return lines;
 }
 
 CompareDock::CompareDock(CompareController* compare, QWidget* parent)
@@ -232,7 +273,13 @@ void CompareDock::show_results(const PreviewResultPtr& a, const PreviewResultPtr
   } else if (compare_->busy()) {
     lines << tr("B: solving…");
   }
-  if (a && b && a->environment == b->environment) lines << comparison_summary(*a, *b);
+  if (a && b && a->environment == b->environment) {
+    lines << comparison_summary(*a, *b);
+    const QStringList features = feature_differences(*a, *b);
+    if (!features.isEmpty()) {
+      lines << tr("Along the paths (discounted sums, A | B):") << features;
+    }
+  }
   status_->setStyleSheet(QString());
   status_->setText(lines.join(QLatin1Char('\n')));
 }

@@ -26,6 +26,10 @@ QString rollout_summary(const PreviewResult& r);
 // are the same.
 QString comparison_summary(const PreviewResult& a, const PreviewResult& b);
 
+// The features whose discounted sums along the two rollouts differ most (Lee & Popovic 2010,
+// Eq. 6, along the one path shown): "jump 0.00 | 1.85", at most `count` lines, largest first.
+QStringList feature_differences(const PreviewResult& a, const PreviewResult& b, int count = 4);
+
 class CompareDock : public QDockWidget {
   Q_OBJECT
 

@@ -170,6 +170,7 @@ class CompareTest : public QObject {
     QVERIFY(a->policy_hash != b->policy_hash);
     QCOMPARE(a->trajectory.steps.front().state, b->trajectory.steps.front().state);
     QVERIFY(w->compare_dock()->status_text().contains(QStringLiteral("The policies differ")));
+    QVERIFY(feature_differences(*a, *a).isEmpty());
     QVERIFY(w->compare_view()->header_a().contains(QStringLiteral("normal in small_map")));
     QVERIFY(w->compare_view()->header_b().contains(QStringLiteral("playful in small_map")));
 
@@ -271,6 +272,10 @@ class CompareTest : public QObject {
     QCOMPARE(w->compare()->current()->label, QStringLiteral("run in small_navigation"));
     QVERIFY(w->compare()->last_error().isEmpty());
     QVERIFY(w->preview()->current()->policy_hash != w->compare()->current()->policy_hash);
+    // Their rollouts differ, and the dock names the features that tell them apart.
+    QVERIFY(w->preview()->current()->trajectory != w->compare()->current()->trajectory);
+    QVERIFY(!feature_differences(*w->preview()->current(), *w->compare()->current()).isEmpty());
+    QVERIFY(w->compare_dock()->status_text().contains(QStringLiteral("Along the paths")));
     QCOMPARE(w->playback()->clock().duration(), std::max(w->preview()->current()->path->seconds(),
                                                          w->compare()->current()->path->seconds()));
   }
