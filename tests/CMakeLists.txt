@@ -210,7 +210,8 @@ catch_discover_tests(styleirl_render_tests TEST_PREFIX "render: " PROPERTIES LAB
 # xvfb-run pick the same display.
 add_executable(styleirl_studio_tests studio/project_file_test.cpp studio/playback_test.cpp
   studio/recording_test.cpp studio/scenario_preview_test.cpp studio/learn_settings_test.cpp
-  studio/environment_edits_test.cpp)
+  studio/environment_edits_test.cpp
+  studio/compare_controller_test.cpp)
 target_link_libraries(styleirl_studio_tests PRIVATE styleirl_studio_lib styleirl_catch_main)
 target_compile_definitions(styleirl_studio_tests PRIVATE STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 styleirl_warnings(styleirl_studio_tests)
@@ -284,6 +285,19 @@ target_link_libraries(styleirl_studio_export_tests PRIVATE nlohmann_json::nlohma
 target_compile_definitions(styleirl_studio_export_tests PRIVATE
   STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Compare (issue 17) and the before/after of a refinement (issue 18).
+studio_gui_tests(styleirl_studio_compare_tests studio/compare_test.cpp
+  bothStylesPlayInStepOnWorkers theSameStyleAgreesAndSwapAndStartReSolve
+  bFollowsTheEnvironmentToAnotherScenario beforeAndAfterARefinement)
+target_compile_definitions(styleirl_studio_compare_tests PRIVATE
+  STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Trimming and splitting examples in the Examples dock (issue 18).
+studio_gui_tests(styleirl_studio_example_edit_tests studio/example_edit_test.cpp
+  trimAndSplitThroughTheDock anExampleOfAnotherEnvironmentWaitsForItsMdp)
+target_compile_definitions(styleirl_studio_example_edit_tests PRIVATE
+  STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Drive mode and recording (issue 18): keyboard, virtual gamepad, input script, unplug, and a
 # child studio killed mid-recording and recovered.
 studio_gui_tests(styleirl_studio_drive_tests studio/drive_test.cpp
@@ -312,6 +326,13 @@ add_test(NAME "studio: binary refuses an unknown preview style"
          COMMAND sh -c "$0 -a -s '-screen 0 1600x1000x24' $1 --preview-style moonwalk --screenshot x.png 2>&1; echo exit=$?"
                  ${STYLEIRL_XVFB_RUN} $<TARGET_FILE:styleirl-studio>)
 set_tests_properties("studio: binary refuses an unknown preview style" PROPERTIES LABELS studio
+                     RESOURCE_LOCK xvfb
+                     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/studio_config"
+                     PASS_REGULAR_EXPRESSION "no style called \"moonwalk\" \\(it has: normal, playful, watchful, procrastinating, relaxed, scared, backward, run, walk\\)\nexit=2\n$")
+add_test(NAME "studio: binary refuses an unknown compare style"
+         COMMAND sh -c "$0 -a -s '-screen 0 1600x1000x24' $1 --compare-style moonwalk --screenshot x.png 2>&1; echo exit=$?"
+                 ${STYLEIRL_XVFB_RUN} $<TARGET_FILE:styleirl-studio>)
+set_tests_properties("studio: binary refuses an unknown compare style" PROPERTIES LABELS studio
                      RESOURCE_LOCK xvfb
                      ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/studio_config"
                      PASS_REGULAR_EXPRESSION "no style called \"moonwalk\" \\(it has: normal, playful, watchful, procrastinating, relaxed, scared, backward, run, walk\\)\nexit=2\n$")

@@ -10,6 +10,9 @@ add_library(styleirl_studio_lib STATIC
   change_learn_settings.cpp
   change_settings.cpp
   clip_browser_dock.cpp
+  compare_controller.cpp
+  compare_dock.cpp
+  compare_view.cpp
   demo_project.cpp
   distance_plot.cpp
   drive_controller.cpp
@@ -25,6 +28,7 @@ add_library(styleirl_studio_lib STATIC
   environment_templates.cpp
   edit_environment.cpp
   environments_dock.cpp
+  example_edit_panel.cpp
   example_items.cpp
   examples_dock.cpp
   export_menu.cpp
@@ -38,6 +42,8 @@ add_library(styleirl_studio_lib STATIC
   learning_dock_features.cpp
   log_dock.cpp
   main_window.cpp
+  main_window_compare.cpp
+  main_window_examples.cpp
   main_window_file.cpp
   main_window_menus.cpp
   main_window_environment.cpp
@@ -53,6 +59,7 @@ add_library(styleirl_studio_lib STATIC
   project_document.cpp
   recording.cpp
   recording_log.cpp
+  refinement_tracker.cpp
   scenario_items.cpp
   scenario_worker.cpp
   section_dock.cpp

@@ -24,9 +24,15 @@ class QProgressBar;
 namespace styleirl::studio {
 
 class ClipBrowserDock;
+class CompareController;
+class CompareDock;
+class CompareView;
+class RefinementTracker;
+struct BeforeAfter;
 class DriveController;
 class EnvironmentEditor;
 class EnvironmentsDock;
+class ExampleEditPanel;
 class ExamplesDock;
 class InspectorDock;
 class LearningDock;
@@ -75,6 +81,10 @@ class MainWindow : public QMainWindow {
   DriveController* drive() const { return drive_; }
   LearningDock* learning() const { return learning_dock_; }
   EnvironmentEditor* environment_editor() const { return env_editor_; }
+  CompareController* compare() const { return compare_; }
+  CompareDock* compare_dock() const { return compare_dock_; }
+  CompareView* compare_view() const { return compare_view_; }
+  ExampleEditPanel* example_panel() const { return example_panel_; }
   QString last_error() const { return last_error_; }
   QMessageBox* error_box() const { return error_box_; }
   void reset_layout();
@@ -95,6 +105,13 @@ class MainWindow : public QMainWindow {
   void add_overlay_actions(QMenu* view);
   void bind_preview(ProjectDocument* doc);
   void update_busy();
+  // Compare and the before/after of a refinement (main_window_compare.cpp).
+  void create_compare();
+  void bind_compare(ProjectDocument* doc);
+  void update_compare();
+  void show_before_after(const BeforeAfter& pair);
+  // Trim and split under the examples list (main_window_examples.cpp).
+  void create_example_panel();
   void set_document(std::unique_ptr<ProjectDocument> doc);
   void update_title();
   void show_error(const QString& title, const QString& text);
@@ -125,6 +142,11 @@ class MainWindow : public QMainWindow {
   ClipBrowserDock* clips_dock_ = nullptr;
   UndoDock* undo_dock_ = nullptr;
   LearningDock* learning_dock_ = nullptr;
+  CompareController* compare_ = nullptr;
+  CompareDock* compare_dock_ = nullptr;
+  CompareView* compare_view_ = nullptr;
+  RefinementTracker* refinement_ = nullptr;
+  ExampleEditPanel* example_panel_ = nullptr;
   LogDock* log_dock_ = nullptr;
   EnvironmentEditor* env_editor_ = nullptr;
   QLabel* status_label_ = nullptr;
