@@ -27,7 +27,7 @@ styleirl_core_module(styleirl_util
 styleirl_core_module(styleirl_mdp
   SOURCES mdp/mdp.cpp mdp/random_mdp.cpp mdp/grid_world.cpp mdp/json_reading.cpp
           mdp/json_writing.cpp mdp/mdp_json.cpp mdp/mdp_binary.cpp mdp/demonstrations_json.cpp
-          mdp/feature_subset.cpp
+          mdp/feature_subset.cpp mdp/mdp_json_fast.cpp
   DEPS styleirl_util
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 

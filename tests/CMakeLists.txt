@@ -9,6 +9,7 @@ target_link_libraries(styleirl_catch_main PUBLIC Catch2::Catch2)
 add_executable(styleirl_core_tests
   core/mdp/mdp_builder_test.cpp
   core/mdp/mdp_json_test.cpp
+  core/mdp/mdp_json_fast_test.cpp
   core/mdp/mdp_binary_test.cpp
   core/mdp/demonstrations_json_test.cpp
   core/mdp/loader_corruption_test.cpp

@@ -1,10 +1,13 @@
 // `styleirl bench load`: how long an MDP takes to load from each format, against how long it
 // takes to solve. Writes a random MDP as JSON and as binary into a scratch folder, reads each
 // back (from the page cache, as a file just written or read before is), checks both copies equal
-// the original, solves it cold once, and deletes the files.
+// the original, solves it cold once, and deletes the files. The JSON is read twice, by the
+// reader (its fast path) and by the streaming reader alone, which the fast path replaces for
+// files laid out as the writer writes them; each with its wall and CPU time.
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <system_error>
 
@@ -37,18 +40,29 @@ bool same_arrays(const Mdp& a, const Mdp& b) {
          eq(a.features(), b.features()) && eq(a.start_states(), b.start_states());
 }
 
+// The calling thread's CPU time (the readers run on it): on a shared host, wall time also
+// counts the other tenants.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 struct Timed {
   double seconds = 0;
+  double cpu_seconds = 0;
   bool identical = false;
 };
 
 // Loads path with `load`, best of `repeats`; checks the result equals `original`.
 template <typename Load>
 Result<Timed> time_load(const std::string& path, const Mdp& original, int repeats, Load load) {
-  Timed t{1e300, false};
+  Timed t{1e300, 1e300, false};
   for (int r = 0; r < repeats; ++r) {
     const Clock::time_point start = Clock::now();
+    const double cpu_start = thread_cpu_seconds();
     Result<Mdp> mdp = load(path);
+    t.cpu_seconds = std::min(t.cpu_seconds, thread_cpu_seconds() - cpu_start);
     t.seconds = std::min(t.seconds, seconds_since(start));
     if (!mdp) return Error{mdp.error()};
     t.identical = same_arrays(*mdp, original);
@@ -96,10 +110,14 @@ Status run_bench_load(const std::vector<std::string>& args, std::ostream& out) {
   const auto json_bytes = fs::file_size(json_path, ec);
   const auto bin_bytes = fs::file_size(bin_path, ec);
   Result<Timed> json = time_load(json_path, *mdp, 1, load_mdp_json);
+  Result<Timed> streaming =
+      json ? time_load(json_path, *mdp, 1, load_mdp_json_streaming) : Result<Timed>(Timed{});
   Result<Timed> bin = json ? time_load(bin_path, *mdp, 3, load_mdp_binary) : Result<Timed>(Timed{});
   cleanup();
   if (!json) return Error{json.error()};
+  if (!streaming) return Error{streaming.error()};
   if (!bin) return Error{bin.error()};
+  const double mb = static_cast<double>(json_bytes) / 1e6;
 
   const Clock::time_point solve_start = Clock::now();
   Result<Solution> sol = solve(*mdp, std::vector<double>(static_cast<size_t>(spec->features), 1.0));
@@ -109,11 +127,15 @@ Status run_bench_load(const std::vector<std::string>& args, std::ostream& out) {
   out << "{\"states\": " << spec->states << ", \"actions\": " << mdp->num_edges()
       << ", \"features\": " << spec->features << ", \"json_bytes\": " << json_bytes
       << ", \"json_load_seconds\": " << json->seconds
-      << ", \"json_mb_per_second\": " << static_cast<double>(json_bytes) / 1e6 / json->seconds
+      << ", \"json_mb_per_second\": " << mb / json->seconds
+      << ", \"json_load_cpu_seconds\": " << json->cpu_seconds
+      << ", \"json_mb_per_cpu_second\": " << mb / json->cpu_seconds
+      << ", \"streaming_load_seconds\": " << streaming->seconds
+      << ", \"streaming_mb_per_cpu_second\": " << mb / streaming->cpu_seconds
       << ", \"binary_bytes\": " << bin_bytes << ", \"binary_load_seconds\": " << bin->seconds
       << ", \"solve_seconds\": " << solve_seconds
-      << ", \"binary_load_over_solve\": " << bin->seconds / solve_seconds
-      << ", \"identical\": " << (json->identical && bin->identical ? "true" : "false") << "}\n";
+      << ", \"binary_load_over_solve\": " << bin->seconds / solve_seconds << ", \"identical\": "
+      << (json->identical && streaming->identical && bin->identical ? "true" : "false") << "}\n";
   return {};
 }
 

@@ -1,5 +1,10 @@
 #include "core/mdp/mdp_json.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cfloat>
 #include <cmath>
 #include <limits>
@@ -14,6 +19,7 @@
 #include "core/mdp/json_reading.h"
 #include "core/mdp/json_sax_values.h"
 #include "core/mdp/json_writing.h"
+#include "core/mdp/mdp_json_fast.h"
 
 namespace styleirl {
 
@@ -684,9 +690,59 @@ void write_mdp(const Mdp& mdp, JsonTextWriter& out) {
   out.put(" ]}\n");
 }
 
+// A regular file of 1 byte to kMaxInterchangeBytes mapped read-only, for the fast path; empty
+// otherwise (the streaming reader then says what is wrong with the file).
+class MappedText {
+ public:
+  explicit MappedText(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return;
+    struct stat info {};
+    if (fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0 &&
+        static_cast<uint64_t>(info.st_size) <= kMaxInterchangeBytes) {
+      void* p = mmap(nullptr, static_cast<size_t>(info.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+      if (p != MAP_FAILED) {
+        madvise(p, static_cast<size_t>(info.st_size), MADV_SEQUENTIAL);
+        data_ = static_cast<const char*>(p);
+        size_ = static_cast<size_t>(info.st_size);
+      }
+    }
+    ::close(fd);
+  }
+  ~MappedText() {
+    if (data_) munmap(const_cast<char*>(data_), size_);
+  }
+  MappedText(const MappedText&) = delete;
+  MappedText& operator=(const MappedText&) = delete;
+  std::string_view text() const { return {data_, size_}; }
+
+ private:
+  const char* data_ = nullptr;
+  size_t size_ = 0;
+};
+
+// The fast path; nullopt when it gives up, and when memory runs out (the streaming reader then
+// says so, or finds the problem first).
+std::optional<Mdp> read_fast(std::string_view text) {
+  if (text.empty() || text.size() > kMaxInterchangeBytes) return std::nullopt;
+  try {
+    return parse_mdp_json_fast(text);
+  } catch (const std::bad_alloc&) {
+    return std::nullopt;
+  }
+}
+
 }  // namespace
 
 Result<Mdp> load_mdp_json(const std::string& path) {
+  {
+    const MappedText mapped(path);
+    if (std::optional<Mdp> fast = read_fast(mapped.text())) return std::move(*fast);
+  }
+  return load_mdp_json_streaming(path);
+}
+
+Result<Mdp> load_mdp_json_streaming(const std::string& path) {
   return read_guarded(path, [&]() -> Result<Mdp> {
     JsonFileInput input;
     if (Status opened = input.open(path); !opened) return Error{opened.error()};
@@ -698,6 +754,11 @@ Result<Mdp> load_mdp_json(const std::string& path) {
 }
 
 Result<Mdp> parse_mdp_json(std::string_view text, const std::string& source_name) {
+  if (std::optional<Mdp> fast = read_fast(text)) return std::move(*fast);
+  return parse_mdp_json_streaming(text, source_name);
+}
+
+Result<Mdp> parse_mdp_json_streaming(std::string_view text, const std::string& source_name) {
   return read_guarded(source_name, [&]() -> Result<Mdp> {
     if (Status size = check_text_size(text, source_name); !size) return Error{size.error()};
     MdpJsonReader reader(source_name);

@@ -7,10 +7,13 @@
 //    "states": [{"actions": [{"next": 1, "phi": [0.0, 1.0]}, {"next": 0, "phi": [1.0, 0.0]}]},
 //               {"actions": [{"next": 0, "phi": [0.5, 0.5]}]}]}
 //
-// Reading streams: the text goes through a SAX parser straight into an MdpBuilder, so loading
-// holds the MDP's own arrays plus one action's features, never a document tree. (A file that
-// puts "feature_names" after "states" costs one extra copy of the arrays at the end, because
-// the builder is made before the names are known; the writer always puts names first.)
+// Reading takes one of two paths to the same Mdp. Text laid out as the writer lays it out (its
+// key order, any whitespace) is read by a fast path straight into the Mdp's arrays (a file is
+// memory-mapped; numbers by std::from_chars). Anything else, and every file with a problem,
+// goes through a streaming SAX parser into an MdpBuilder, which holds the MDP's own arrays
+// plus one action's features, never a document tree, and writes the messages below. (A file
+// that puts "feature_names" after "states" costs one extra copy of the arrays at the end,
+// because the builder is made before the names are known; the writer always puts names first.)
 //
 // Every error is one line that starts with the file (or source) name and says what is wrong
 // and where, e.g.
@@ -34,6 +37,11 @@ Result<Mdp> load_mdp_json(const std::string& path);
 
 // Parses MDP text; errors start with source_name.
 Result<Mdp> parse_mdp_json(std::string_view text, const std::string& source_name);
+
+// The streaming reader alone, without the fast path: the same results and messages, slower.
+// For `bench load`, which times both, and for the tests that compare them.
+Result<Mdp> load_mdp_json_streaming(const std::string& path);
+Result<Mdp> parse_mdp_json_streaming(std::string_view text, const std::string& source_name);
 
 // The MDP as text in the format above, one state per line. Reading it back gives an identical
 // MDP: the same arrays bit for bit. Feature names are written as their bytes, so the text is
