@@ -60,6 +60,7 @@ styleirl_core_module(styleirl_motion_io
   SOURCES motion/io/bvh_check.cpp motion/io/format_check.cpp motion/io/gltf_check.cpp
           motion/io/fbx_check.cpp motion/io/motion_import.cpp motion/io/normalize.cpp
           motion/io/bvh_writer.cpp motion/io/gltf_writer.cpp
+          motion/io/take_file.cpp
   DEPS styleirl_motion_base
   PRIVATE_DEPS assimp::assimp nlohmann_json::nlohmann_json)
 

@@ -111,6 +111,7 @@ add_executable(styleirl_motion_tests
   core/motion/playback/foot_cleanup_test.cpp
   core/motion/playback/clip_path_test.cpp
   core/motion/base/mirror_test.cpp
+  core/motion/io/take_file_test.cpp
 )
 target_link_libraries(styleirl_motion_tests PRIVATE styleirl_core styleirl_catch_main assimp::assimp)
 target_compile_definitions(styleirl_motion_tests PRIVATE
@@ -121,7 +122,7 @@ styleirl_warnings(styleirl_motion_tests)
 catch_discover_tests(styleirl_motion_tests TEST_PREFIX "core: " PROPERTIES LABELS core
                      SKIP_REGULAR_EXPRESSION "SKIPPED: the real motion-capture data")
 # The `motion` commands, run in-process.
-add_executable(styleirl_motion_cli_tests cli/motion_cli_test.cpp)
+add_executable(styleirl_motion_cli_tests cli/motion_cli_test.cpp cli/isolated_import_test.cpp)
 target_link_libraries(styleirl_motion_cli_tests PRIVATE styleirl_cli styleirl_catch_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(styleirl_motion_cli_tests PRIVATE

@@ -34,6 +34,7 @@ target_sources(styleirl_cli PRIVATE
   motion_bench_command.cpp
   motion_play_command.cpp
   motion_import_command.cpp
+  isolated_import.cpp
 )
 # End of motion.
 

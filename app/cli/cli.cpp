@@ -103,9 +103,9 @@ const std::vector<Command>& commands() {
        "clips played as one take, transitions blended and feet planted; --out writes it as BVH",
        run_motion_play},
       {{"motion", "import"},
-       "motion import FILE --out FILE.bvh [--units U] [--up AXIS] ...",
-       "one file imported (content checked first), normalized, written as BVH: the studio's "
-       "helper process",
+       "motion import FILE --out FILE [--format bvh|take] [--units U] [--up AXIS] ...",
+       "one file imported (content checked first), normalized, written as BVH or as a lossless "
+       "take file: the studio's helper process",
        run_motion_import},
       // Scenarios.
       {{"scenario", "list"},

@@ -13,6 +13,7 @@
 #include <QString>
 
 #include "app/cli/cli.h"
+#include "app/cli/isolated_import.h"
 #include "app/cli/json_output.h"
 #include "app/cli/options.h"
 #include "app/project/project_exports.h"
@@ -46,7 +47,7 @@ Result<Prepared> prepare(const std::vector<std::string>& args, const std::set<st
   studio::ProjectRead read = studio::read_project(QString::fromStdString(*project));
   if (!read.ok) return Error{read.error.toStdString()};
   Result<studio::ExportSource> source =
-      studio::prepare_export(read.data, *style, env->value_or(""));
+      studio::prepare_export(read.data, *style, env->value_or(""), isolated({}).load);
   if (!source) return Error{*project + ": " + source.error()};
   return Prepared{std::move(*source), *out};
 }

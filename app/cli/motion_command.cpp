@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "app/cli/cli.h"
+#include "app/cli/isolated_import.h"
 #include "app/cli/json_output.h"
 #include "app/cli/motion_options.h"
 #include "core/motion/base/root_motion.h"
@@ -47,7 +48,7 @@ Status run_motion_info(const std::vector<std::string>& args, std::ostream& out) 
   std::string first_error;
   for (const std::string& file : parsed->paths) {
     NormalizeReport report;
-    Result<Motion> m = load_motion(file, import, normalize, &report);
+    Result<Motion> m = load_motion_isolated(file, import, normalize, &report);
     if (!m) {
       if (failed++ == 0) first_error = m.error();
       out << "{\"file\": " << json_string(file) << ", \"error\": " << json_string(m.error())

@@ -1,5 +1,7 @@
 #include "app/cli/motion_options.h"
 
+#include "app/cli/isolated_import.h"
+
 namespace styleirl::cli {
 
 Result<MotionArgs> parse_motion_args(const std::vector<std::string>& args,
@@ -80,7 +82,7 @@ Result<LibraryAndGraph> load_library_and_graph(const std::vector<std::string>& p
   Result<std::vector<std::string>> files = collect_motion_files(paths);
   if (!files) return Error{files.error()};
   if (files->empty()) return Error{"no motion files (.bvh, .fbx, .gltf, .glb) found"};
-  MotionLibrary lib = build_library(*files, options);
+  MotionLibrary lib = build_library(*files, isolated(options));
   if (lib.clips.empty()) {
     return Error{"none of the " + std::to_string(files->size()) +
                  " files could be used; the first: " + lib.errors.front()};

@@ -12,6 +12,7 @@
 #include <QString>
 
 #include "app/cli/cli.h"
+#include "app/cli/isolated_import.h"
 #include "app/cli/json_output.h"
 #include "app/cli/options.h"
 #include "app/cli/scenario_options.h"
@@ -32,7 +33,7 @@ Result<std::string> project_argument(const std::vector<std::string>& args) {
 Result<studio::ProjectInspection> inspect(const std::string& path) {
   studio::ProjectRead read = studio::read_project(QString::fromStdString(path));
   if (!read.ok) return Error{read.error.toStdString()};
-  Result<studio::ProjectInspection> in = studio::inspect_project(read.data);
+  Result<studio::ProjectInspection> in = studio::inspect_project(read.data, isolated({}).load);
   if (!in) return Error{path + ": " + in.error()};
   return in;
 }

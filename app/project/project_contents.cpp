@@ -164,7 +164,8 @@ Result<ProjectContents> read_contents(const ProjectData& data) {
   return c;
 }
 
-Result<std::shared_ptr<const ClipLibrary>> load_project_clips(const ProjectData& data) {
+Result<std::shared_ptr<const ClipLibrary>> load_project_clips(
+    const ProjectData& data, const decltype(LibraryOptions::load)& load) {
   const std::string where = "motion library " + data.motion_library.toStdString();
   Result<std::vector<std::string>> files =
       collect_motion_files({data.motion_library.toStdString()});
@@ -174,6 +175,7 @@ Result<std::shared_ptr<const ClipLibrary>> load_project_clips(const ProjectData&
   options.keep_motions = true;
   options.segment = data.segment_clips;
   options.mirror = data.mirror_clips;
+  options.load = load;
   MotionLibrary lib = build_library(*files, options);
   if (lib.clips.empty()) {
     return Error{where + ": none of its " + std::to_string(files->size()) +

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/project/project_data.h"
+#include "core/motion/graph/motion_library.h"
 #include "core/scenario/clip_library.h"
 #include "core/scenario/environment.h"
 #include "core/scenario/examples.h"
@@ -46,6 +47,9 @@ Result<ProjectContents> read_contents(const ProjectData& data);
 
 // The project's motion library, loaded as its motion_library entry says (segment, mirror,
 // graph threshold), with the clips' names core/scenario gives them. Fails naming the library.
-Result<std::shared_ptr<const ClipLibrary>> load_project_clips(const ProjectData& data);
+// load imports each file (LibraryOptions::load; unset: in this process): the studio and the
+// command-line tool import in a child process.
+Result<std::shared_ptr<const ClipLibrary>> load_project_clips(
+    const ProjectData& data, const decltype(LibraryOptions::load)& load = {});
 
 }  // namespace styleirl::studio

@@ -34,7 +34,8 @@ Result<Solution> solve_style(const ExportSource& s) {
 }  // namespace
 
 Result<ExportSource> prepare_export(const ProjectData& data, const std::string& style,
-                                    const std::string& environment) {
+                                    const std::string& environment,
+                                    const decltype(LibraryOptions::load)& load) {
   ExportSource s;
   Result<ProjectContents> contents = read_contents(data);
   if (!contents) return Error{contents.error()};
@@ -53,7 +54,7 @@ Result<ExportSource> prepare_export(const ProjectData& data, const std::string& 
                  s.style.name + "'"};
   }
   if (!s.contents.environment(name)) return Error{build_environment(s.contents, {}, name).error()};
-  Result<std::shared_ptr<const ClipLibrary>> clips = load_project_clips(data);
+  Result<std::shared_ptr<const ClipLibrary>> clips = load_project_clips(data, load);
   if (!clips) return Error{clips.error()};
   s.clips = *clips;
   Result<std::shared_ptr<const ScenarioMdp>> mdp = build_environment(s.contents, s.clips, name);

@@ -26,8 +26,10 @@ struct ExportSource {
 
 // environment empty: the first the style was learned in that the project has, else the
 // project's first environment of the style's scenario.
+// load: how the motion library's files are imported (load_project_clips).
 Result<ExportSource> prepare_export(const ProjectData& data, const std::string& style,
-                                    const std::string& environment);
+                                    const std::string& environment,
+                                    const decltype(LibraryOptions::load)& load = {});
 
 // The style's weights held against mdp's features, and its priority as solver indices.
 Result<SolveParams> style_solve_params(const ProjectStyle& style, const ScenarioMdp& mdp);

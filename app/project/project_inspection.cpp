@@ -72,10 +72,11 @@ Result<std::shared_ptr<const ScenarioMdp>> build_environment(
   return *mdp;
 }
 
-Result<ProjectInspection> inspect_project(const ProjectData& data) {
+Result<ProjectInspection> inspect_project(const ProjectData& data,
+                                          const decltype(LibraryOptions::load)& load) {
   Result<ProjectContents> contents = read_contents(data);
   if (!contents) return Error{contents.error()};
-  Result<std::shared_ptr<const ClipLibrary>> clips = load_project_clips(data);
+  Result<std::shared_ptr<const ClipLibrary>> clips = load_project_clips(data, load);
   if (!clips) return Error{clips.error()};
   ProjectInspection out;
   out.contents = std::move(*contents);

@@ -30,7 +30,9 @@ struct ProjectInspection {
 
 // Fails only when the project's entries do not read or its motion library does not load;
 // everything else is a problem in the result. MDPs are built one at a time and let go.
-Result<ProjectInspection> inspect_project(const ProjectData& data);
+// load: how the motion library's files are imported (load_project_clips).
+Result<ProjectInspection> inspect_project(const ProjectData& data,
+                                          const decltype(LibraryOptions::load)& load = {});
 
 // The project environment called name built on clips, failing with a message naming it.
 Result<std::shared_ptr<const ScenarioMdp>> build_environment(

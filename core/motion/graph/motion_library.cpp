@@ -85,7 +85,8 @@ MotionLibrary build_library(const std::vector<std::string>& files, const Library
   };
   for (const std::string& file : files) {
     NormalizeReport report;
-    Result<Motion> m = load_motion(file, options.import, options.normalize, &report);
+    Result<Motion> m = options.load ? options.load(file, report)
+                                    : load_motion(file, options.import, options.normalize, &report);
     if (!m) {
       lib.errors.push_back(m.error());
       continue;

@@ -6,6 +6,7 @@
 // Takes whose skeletons have the same joint names and parents form one skeleton group; clips
 // only connect within a group (motion_graph.h).
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,10 @@ struct LibraryOptions {
   // Also add every take mirrored left for right (mirror.h), right after it, with
   // " (mirrored)" after its source. A take that cannot be mirrored gets a warning instead.
   bool mirror = false;
+  // How one file becomes a normalized take (filling its report); unset: load_motion(file,
+  // import, normalize). The studio and the CLI set one that imports in another process, so that
+  // a parser's crash on a hostile file is this file's error, not the caller's end.
+  std::function<Result<Motion>(const std::string& file, NormalizeReport& report)> load;
 };
 
 struct LibraryTake {
