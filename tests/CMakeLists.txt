@@ -281,6 +281,17 @@ target_link_libraries(styleirl_studio_export_tests PRIVATE nlohmann_json::nlohma
 target_compile_definitions(styleirl_studio_export_tests PRIVATE
   STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Motion import through the helper process (issue 14): a real file, a crash, a hang, a bad file.
+studio_gui_tests(styleirl_studio_import_tests studio/studio_import_test.cpp
+  realMotionComesThroughTheHelper aCrashingImporterGivesOneMessage aHangingImporterIsStopped
+  aBadFileIsNamed aMissingImporterIsNamed)
+target_compile_definitions(styleirl_studio_import_tests PRIVATE
+  STYLEIRL_MOCAP_DIR="${PROJECT_SOURCE_DIR}/../shared/data/mocap"
+  STYLEIRL_CLI_PATH="$<TARGET_FILE:styleirl>")
+add_dependencies(styleirl_studio_import_tests styleirl)
+set_tests_properties("studio: window: realMotionComesThroughTheHelper" PROPERTIES
+                     SKIP_REGULAR_EXPRESSION "SKIPPED: the real motion-capture data")
+
 # Drive mode and recording (issue 18): keyboard, virtual gamepad, input script, unplug, and a
 # child studio killed mid-recording and recovered.
 studio_gui_tests(styleirl_studio_drive_tests studio/drive_test.cpp

@@ -22,6 +22,7 @@ add_library(styleirl_studio_lib STATIC
   examples_dock.cpp
   export_menu.cpp
   help_dialogs.cpp
+  helper_import.cpp
   inspector_dock.cpp
   learn_controller.cpp
   learn_inputs.cpp
@@ -58,8 +59,11 @@ add_library(styleirl_studio_lib STATIC
   wander_path.cpp
 )
 set_target_properties(styleirl_studio_lib PROPERTIES AUTOMOC ON)
+# The studio, and every test that opens a project, imports motion through the styleirl program
+# beside it (helper_import.h).
+add_dependencies(styleirl_studio_lib styleirl)
 target_link_libraries(styleirl_studio_lib PUBLIC styleirl_core styleirl_project styleirl_render_gl
-                      styleirl_studio_input
+                      styleirl_studio_input styleirl_import_helper
                       Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 target_compile_definitions(styleirl_studio_lib PRIVATE
   STYLEIRL_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -6,6 +6,7 @@
 #include <QThread>
 
 #include "app/project/project_exports.h"
+#include "app/studio/helper_import.h"
 
 namespace styleirl::studio {
 
@@ -14,7 +15,8 @@ namespace {
 // Runs the export; the message says what was written, or why not.
 std::pair<bool, QString> run_export(int kind, const ProjectData& data, const std::string& style,
                                     const std::string& environment, const std::string& path) {
-  Result<ExportSource> source = prepare_export(data, style, environment);
+  Result<ExportSource> source =
+      prepare_export(data, style, environment, through_helper({}, default_import_options()).load);
   if (!source) return {false, QString::fromStdString(source.error())};
   std::string error;
   if (kind == 0) {

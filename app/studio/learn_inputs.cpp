@@ -4,6 +4,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 
+#include "app/studio/helper_import.h"
+
 namespace styleirl::studio {
 
 namespace {
@@ -16,7 +18,7 @@ std::string s(const QString& q) { return q.toStdString(); }
 Result<std::shared_ptr<const ClipLibrary>> ScenarioBuilds::library(const QString& path) {
   // The scenarios' clip names (TAKE:K) are those of the default import (clip_library.h).
   if (auto it = libraries_.find(s(path)); it != libraries_.end()) return it->second;
-  Result<ClipLibrary> lib = ClipLibrary::load({s(path)});
+  Result<ClipLibrary> lib = load_clip_library(s(path), default_import_options());
   if (!lib) return Error{s(tr("motion library %1: ").arg(path)) + lib.error()};
   auto shared = std::make_shared<const ClipLibrary>(std::move(*lib));
   libraries_.clear();  // one library at a time: a project has one

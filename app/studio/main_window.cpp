@@ -1,6 +1,7 @@
 #include "app/studio/main_window.h"
 
 #include <QCloseEvent>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMessageBox>
 #include <QProgressBar>
@@ -58,9 +59,16 @@ MainWindow::MainWindow(QWidget* parent)
 
   connect(motion_, &MotionController::warning, log_, &StudioLog::warning);
   connect(motion_, &MotionController::busy_changed, this, &MainWindow::update_busy);
+  connect(motion_, &MotionController::import_progress, this, [this](int done, int n, QString f) {
+    status_label_->setText(tr("Importing motion, file %1 of %2: %3")
+                               .arg(done + 1)
+                               .arg(n)
+                               .arg(QFileInfo(f).fileName()));
+  });
   connect(motion_, &MotionController::library_changed, clips_dock_, &ClipBrowserDock::set_motion);
   connect(motion_, &MotionController::library_changed, this, [this](const LoadedMotionPtr& m) {
     playback_->set_library_names(m ? m->clip_names : QStringList());
+    status_label_->clear();  // the import's progress
     if (!m) return;
     log_->info(tr("Motion library %1: %2 clips, %3 connections")
                    .arg(m->path)

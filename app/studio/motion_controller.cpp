@@ -16,6 +16,10 @@ MotionController::MotionController(QObject* parent) : QObject(parent) {
   connect(this, &MotionController::request_bake, worker_, &MotionWorker::bake);
   connect(worker_, &MotionWorker::loaded, this, &MotionController::on_loaded);
   connect(worker_, &MotionWorker::baked, this, &MotionController::on_baked);
+  connect(worker_, &MotionWorker::progress, this,
+          [this](int generation, int done, int total, const QString& file) {
+            if (generation == load_generation_) emit import_progress(done, total, file);
+          });
   thread_.setObjectName(QStringLiteral("motion worker"));
   thread_.start();
 }
@@ -49,6 +53,11 @@ void MotionController::load_library(const ProjectData& data) {
   emit request_load(load_generation_, data.motion_library, data.segment_clips, data.mirror_clips,
                     data.graph_threshold_m);
   if (!was_busy) emit busy_changed(true);
+}
+
+void MotionController::set_importer(const import_helper::HelperOptions& importer) {
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_, importer] { w->set_importer(importer); }, Qt::QueuedConnection);
 }
 
 void MotionController::play_wander(const ProjectSettings& settings) {

@@ -8,6 +8,7 @@
 #include <QThread>
 #include <QVector>
 
+#include "app/import_helper/import_helper.h"
 #include "app/project/project_data.h"
 #include "app/studio/loaded_motion.h"
 
@@ -34,6 +35,8 @@ class MotionController : public QObject {
   void set_wander_enabled(bool on) { wander_enabled_ = on; }
   // Bakes one clip of the loaded library (the clip browser's preview).
   void play_clip(int clip);
+  // The importer the next loads run (helper_import.h; the tests give one that crashes).
+  void set_importer(const import_helper::HelperOptions& importer);
 
  signals:
   // motion is null when the project's library could not be loaded (warning says why).
@@ -42,6 +45,8 @@ class MotionController : public QObject {
   void path_ready(const styleirl::studio::ClipPathPtr& path, const QVector<int>& clips,
                   const QString& label);
   void busy_changed(bool busy);
+  // While a library loads, as each file starts: done of total files imported, and the file.
+  void import_progress(int done, int total, const QString& file);
   void warning(const QString& text);
 
   // To the worker.

@@ -36,11 +36,16 @@ LoadOutcome load_motion_library(const LibraryRequest& request) {
         tr("motion library %1 holds no motion files (.bvh, .fbx, .gltf, .glb)").arg(request.path);
     return out;
   }
+  if (const QString problem = importer_problem(request.importer); !problem.isEmpty()) {
+    out.error = tr("motion library %1: %2").arg(request.path, problem);
+    return out;
+  }
   LibraryOptions options;
   options.keep_motions = true;
   options.segment = request.segment;
   options.mirror = request.mirror;
-  MotionLibrary lib = build_library(*files, options);
+  MotionLibrary lib =
+      build_library(*files, through_helper(options, request.importer, *files, request.progress));
   if (lib.clips.empty()) {
     out.error = tr("motion library %1: none of its %2 files could be used; the first: %3")
                     .arg(request.path)
@@ -94,7 +99,11 @@ BakeOutcome bake_clip_path(const LoadedMotion& motion, const QVector<int>& clips
 
 void MotionWorker::load(int generation, const QString& path, bool segment, bool mirror,
                         double threshold_m) {
-  LoadOutcome out = load_motion_library(LibraryRequest{path, segment, mirror, threshold_m});
+  LibraryRequest request{path, segment, mirror, threshold_m, importer_, {}};
+  request.progress = [this, generation](int done, int total, const std::string& file) {
+    emit progress(generation, done, total, QString::fromStdString(file));
+  };
+  LoadOutcome out = load_motion_library(request);
   emit loaded(generation, out.motion, out.error);
 }
 
