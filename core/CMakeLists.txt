@@ -27,7 +27,7 @@ styleirl_core_module(styleirl_util
 styleirl_core_module(styleirl_mdp
   SOURCES mdp/mdp.cpp mdp/random_mdp.cpp mdp/grid_world.cpp mdp/json_reading.cpp
           mdp/json_writing.cpp mdp/mdp_json.cpp mdp/mdp_binary.cpp mdp/demonstrations_json.cpp
-          mdp/feature_subset.cpp
+          mdp/feature_subset.cpp mdp/mdp_json_fast.cpp
   DEPS styleirl_util
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
@@ -60,6 +60,7 @@ styleirl_core_module(styleirl_motion_io
   SOURCES motion/io/bvh_check.cpp motion/io/format_check.cpp motion/io/gltf_check.cpp motion/io/gltf_references.cpp
           motion/io/fbx_check.cpp motion/io/motion_import.cpp motion/io/normalize.cpp
           motion/io/bvh_writer.cpp motion/io/gltf_writer.cpp
+          motion/io/take_file.cpp
   DEPS styleirl_motion_base
   PRIVATE_DEPS assimp::assimp nlohmann_json::nlohmann_json)
 

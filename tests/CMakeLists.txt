@@ -9,6 +9,7 @@ target_link_libraries(styleirl_catch_main PUBLIC Catch2::Catch2)
 add_executable(styleirl_core_tests
   core/mdp/mdp_builder_test.cpp
   core/mdp/mdp_json_test.cpp
+  core/mdp/mdp_json_fast_test.cpp
   core/mdp/mdp_binary_test.cpp
   core/mdp/demonstrations_json_test.cpp
   core/mdp/loader_corruption_test.cpp
@@ -110,6 +111,7 @@ add_executable(styleirl_motion_tests
   core/motion/playback/foot_cleanup_test.cpp
   core/motion/playback/clip_path_test.cpp
   core/motion/base/mirror_test.cpp
+  core/motion/io/take_file_test.cpp
 )
 target_link_libraries(styleirl_motion_tests PRIVATE styleirl_core styleirl_catch_main assimp::assimp)
 target_compile_definitions(styleirl_motion_tests PRIVATE
@@ -120,7 +122,7 @@ styleirl_warnings(styleirl_motion_tests)
 catch_discover_tests(styleirl_motion_tests TEST_PREFIX "core: " PROPERTIES LABELS core
                      SKIP_REGULAR_EXPRESSION "SKIPPED: the real motion-capture data")
 # The `motion` commands, run in-process.
-add_executable(styleirl_motion_cli_tests cli/motion_cli_test.cpp)
+add_executable(styleirl_motion_cli_tests cli/motion_cli_test.cpp cli/isolated_import_test.cpp)
 target_link_libraries(styleirl_motion_cli_tests PRIVATE styleirl_cli styleirl_catch_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(styleirl_motion_cli_tests PRIVATE
@@ -297,6 +299,16 @@ studio_gui_tests(styleirl_studio_example_edit_tests studio/example_edit_test.cpp
   trimAndSplitThroughTheDock anExampleOfAnotherEnvironmentWaitsForItsMdp)
 target_compile_definitions(styleirl_studio_example_edit_tests PRIVATE
   STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Motion import through the helper process (issue 14): a real file, a crash, a hang, a bad file.
+studio_gui_tests(styleirl_studio_import_tests studio/studio_import_test.cpp
+  realMotionComesThroughTheHelper aCrashingImporterGivesOneMessage aHangingImporterIsStopped
+  aBadFileIsNamed aMissingImporterIsNamed)
+target_compile_definitions(styleirl_studio_import_tests PRIVATE
+  STYLEIRL_MOCAP_DIR="${PROJECT_SOURCE_DIR}/../shared/data/mocap"
+  STYLEIRL_CLI_PATH="$<TARGET_FILE:styleirl>")
+add_dependencies(styleirl_studio_import_tests styleirl)
+set_tests_properties("studio: window: realMotionComesThroughTheHelper" PROPERTIES
+                     SKIP_REGULAR_EXPRESSION "SKIPPED: the real motion-capture data")
 
 # Drive mode and recording (issue 18): keyboard, virtual gamepad, input script, unplug, and a
 # child studio killed mid-recording and recovered.
