@@ -4,7 +4,6 @@
 #include <QJsonDocument>
 
 #include "app/studio/studio_paths.h"
-#include "core/scenario/build_scenario.h"
 #include "core/scenario/environment_json.h"
 
 namespace styleirl::studio {
@@ -35,18 +34,21 @@ Result<Environment> environment_of_item(const QString& name, const QJsonObject& 
 
 Result<ScenarioMdpPtr> build_drive_mdp(const QString& name, const QJsonObject& json,
                                        const LoadedMotionPtr& motion,
-                                       std::shared_ptr<const ClipLibrary>* library) {
+                                       std::shared_ptr<const ClipLibrary>* library,
+                                       MdpCache& cache) {
   if (!motion) return Error{"no motion library is loaded"};
   Result<Environment> env = environment_of_item(name, json);
   if (!env) return Error{env.error()};
-  if (!*library) {
+  if (motion->scenario_clips) {
+    *library = motion->scenario_clips;
+  } else if (!*library) {
     Result<ClipLibrary> lib = ClipLibrary::make(motion->library, motion->graph);
     if (!lib) return Error{lib.error()};
     *library = std::make_shared<const ClipLibrary>(std::move(*lib));
   }
-  Result<std::shared_ptr<const ScenarioMdp>> mdp = build_scenario(*env, *library);
+  Result<MdpCache::Built> mdp = cache.get(*env, *library);
   if (!mdp) return Error{mdp.error()};
-  return ScenarioMdpPtr(*mdp);
+  return ScenarioMdpPtr(mdp->mdp);
 }
 
 void DriveWorker::build(int generation, const QString& name, const QJsonObject& json,

@@ -12,6 +12,7 @@
 #include <QString>
 
 #include "app/studio/loaded_motion.h"
+#include "app/studio/mdp_cache.h"
 #include "core/mdp/trajectory.h"
 #include "core/scenario/clip_library.h"
 #include "core/scenario/environment.h"
@@ -28,13 +29,15 @@ using ScenarioMdpPtr = std::shared_ptr<const ScenarioMdp>;
 // navigation environment. The environment takes the entry's name (examples name it).
 Result<Environment> environment_of_item(const QString& name, const QJsonObject& json);
 
-// The MDP the recorder drives in, built from the entry and the project's motion (whose clips,
-// in order, are the ClipLibrary's: ScenarioMdp::library_clip() indexes LoadedMotion's clips).
-// The one place the recorder gets an MDP from: the preview's MDP cache can take its place.
-// *library keeps the ClipLibrary made for a motion between calls (null: make one).
+// The MDP the recorder drives in, from the entry and the project's motion (whose clips, in
+// order, are the ClipLibrary's: ScenarioMdp::library_clip() indexes LoadedMotion's clips),
+// through the studio's MdpCache: the preview's MDP of the same environment, when it built one,
+// is this one. The clips are the motion's scenario_clips; when it has none, a ClipLibrary made
+// from it, kept in *library between calls (null: make one). Call it on a worker thread.
 Result<ScenarioMdpPtr> build_drive_mdp(const QString& name, const QJsonObject& json,
                                        const LoadedMotionPtr& motion,
-                                       std::shared_ptr<const ClipLibrary>* library);
+                                       std::shared_ptr<const ClipLibrary>* library,
+                                       MdpCache& cache = *MdpCache::shared());
 
 class DriveWorker : public QObject {
   Q_OBJECT

@@ -9,12 +9,14 @@ LearnController::LearnController(QObject* parent) : QObject(parent) {
   qRegisterMetaType<ProjectLearnJob>();
   qRegisterMetaType<CancelFlag>();
   qRegisterMetaType<ProjectItem>();
+  qRegisterMetaType<LoadedMotionPtr>();
   worker_ = new LearnWorker;
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
   connect(this, &LearnController::request_learn, worker_, &LearnWorker::learn);
   connect(this, &LearnController::request_project, worker_, &LearnWorker::learn_project);
   connect(this, &LearnController::request_describe, worker_, &LearnWorker::describe);
+  connect(this, &LearnController::request_motion, worker_, &LearnWorker::set_motion);
   connect(worker_, &LearnWorker::progress, this, &LearnController::on_progress);
   connect(worker_, &LearnWorker::finished, this, &LearnController::on_finished);
   connect(worker_, &LearnWorker::building, this, &LearnController::building);
@@ -92,6 +94,8 @@ void LearnController::drop() {
   pending_ = 0;
   if (was_busy) emit busy_changed(false);
 }
+
+void LearnController::set_motion(const LoadedMotionPtr& motion) { emit request_motion(motion); }
 
 void LearnController::describe(const QString& motion_library, const ProjectItem& environment) {
   emit request_describe(motion_library, environment);

@@ -33,6 +33,9 @@ class LearnController : public QObject {
   void drop();
   // The scenario features of an environment entry (answered by described()).
   void describe(const QString& motion_library, const ProjectItem& environment);
+  // The project's loaded motion (MotionController::library_changed): the worker builds on its
+  // scenario clips, sharing the MDPs the preview and the recorder build (mdp_cache.h).
+  void set_motion(const styleirl::studio::LoadedMotionPtr& motion);
 
   bool busy() const { return pending_ > 0; }
   int generation() const { return generation_; }
@@ -57,6 +60,7 @@ class LearnController : public QObject {
                        const styleirl::studio::CancelFlag& cancel, bool keep);
   void request_describe(const QString& motion_library,
                         const styleirl::studio::ProjectItem& environment);
+  void request_motion(const styleirl::studio::LoadedMotionPtr& motion);
 
  private:
   CancelFlag begin(int requests);

@@ -14,6 +14,7 @@ std::string s(const QString& q) { return q.toStdString(); }
 }  // namespace
 
 Result<std::shared_ptr<const ClipLibrary>> ScenarioBuilds::library(const QString& path) {
+  if (loaded_) return loaded_;
   // The scenarios' clip names (TAKE:K) are those of the default import (clip_library.h).
   if (auto it = libraries_.find(s(path)); it != libraries_.end()) return it->second;
   Result<ClipLibrary> lib = ClipLibrary::load({s(path)});
@@ -27,19 +28,11 @@ Result<std::shared_ptr<const ClipLibrary>> ScenarioBuilds::library(const QString
 Result<std::shared_ptr<const ScenarioMdp>> ScenarioBuilds::get(const QString& motion_library,
                                                                const Environment& env,
                                                                const std::atomic<bool>* cancel) {
-  const std::string key = s(motion_library) + "\n" + environment_to_json(env);
-  for (const auto& [k, mdp] : built_) {
-    if (k == key) return mdp;
-  }
   Result<std::shared_ptr<const ClipLibrary>> lib = library(motion_library);
   if (!lib) return Error{lib.error()};
-  BuildOptions options;
-  options.cancel = cancel;
-  Result<std::shared_ptr<const ScenarioMdp>> mdp = build_scenario(env, *lib, options);
+  Result<MdpCache::Built> mdp = cache_->get(env, *lib, cancel);
   if (!mdp) return Error{env.name + ": " + mdp.error()};
-  if (built_.size() >= capacity_) built_.erase(built_.begin());
-  built_.emplace_back(key, *mdp);
-  return *mdp;
+  return mdp->mdp;
 }
 
 Result<LearnRequest> make_learn_request(const ProjectLearnJob& job, ScenarioBuilds& builds,

@@ -2,10 +2,9 @@
 // The project's environments and examples as the learner needs them: the entries parsed with
 // core/scenario's readers (an environment entry is a `styleirl-environment/1` object, an
 // example entry a `styleirl-scenario-examples/1` example: docs/formats.md), and the
-// environments built into ScenarioMdps, on the learn worker's thread, with a small cache.
-//
-// The preview's scenario worker keeps its own cache for now; both build with core's
-// build_scenario from the same entries, so they can be unified behind one cache later.
+// environments built into ScenarioMdps, on the learn worker's thread, through the studio's
+// MdpCache (mdp_cache.h), which the preview and the drive workers share: an environment the
+// preview built is not built again to learn in it.
 
 #include <map>
 #include <memory>
@@ -16,6 +15,7 @@
 
 #include "app/project/project_data.h"
 #include "app/studio/learn_request.h"
+#include "app/studio/mdp_cache.h"
 #include "app/studio/scenario_items.h"
 #include "core/scenario/build_scenario.h"
 #include "core/scenario/environment_json.h"
@@ -31,20 +31,23 @@ struct ProjectLearnJob {
   LearnRequest request;               // everything but sets
 };
 
-// The worker's built scenarios, by motion library and environment text; at most `capacity`
-// kept (oldest out first). Not thread-safe: one per worker.
+// The learn worker's way to built scenarios: the MdpCache, on the project's clips. Those are the
+// motion controller's (LoadedMotion::scenario_clips, the preview's and the recorder's too) once
+// set_library() has them; before that, the library at the job's motion_library path is loaded
+// here with the default import. Not thread-safe: one per worker (the cache itself is shared).
 class ScenarioBuilds {
  public:
-  explicit ScenarioBuilds(size_t capacity = 6) : capacity_(capacity) {}
+  explicit ScenarioBuilds(MdpCachePtr cache = MdpCache::shared()) : cache_(std::move(cache)) {}
+  void set_library(std::shared_ptr<const ClipLibrary> library) { loaded_ = std::move(library); }
   Result<std::shared_ptr<const ScenarioMdp>> get(const QString& motion_library,
                                                  const Environment& env,
                                                  const std::atomic<bool>* cancel);
 
  private:
   Result<std::shared_ptr<const ClipLibrary>> library(const QString& path);
-  size_t capacity_;
-  std::map<std::string, std::shared_ptr<const ClipLibrary>> libraries_;
-  std::vector<std::pair<std::string, std::shared_ptr<const ScenarioMdp>>> built_;  // oldest first
+  MdpCachePtr cache_;
+  std::shared_ptr<const ClipLibrary> loaded_;  // the project's, from the motion controller
+  std::map<std::string, std::shared_ptr<const ClipLibrary>> libraries_;  // loaded by path
 };
 
 // The job's request with its sets filled: every example of the job's scenario kind, grouped

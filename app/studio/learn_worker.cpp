@@ -30,6 +30,10 @@ void LearnWorker::learn_project(const ProjectLearnJob& job, const CancelFlag& ca
   learn(*r, cancel, keep);
 }
 
+void LearnWorker::set_motion(const LoadedMotionPtr& motion) {
+  builds_.set_library(motion ? motion->scenario_clips : nullptr);
+}
+
 void LearnWorker::describe(const QString& motion_library, const ProjectItem& environment) {
   Result<Environment> env = environment_of(environment);
   if (!env) {

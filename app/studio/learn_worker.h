@@ -13,6 +13,7 @@
 #include "app/studio/learn_inputs.h"
 #include "app/studio/learn_request.h"
 #include "app/studio/learn_session.h"
+#include "app/studio/loaded_motion.h"
 
 namespace styleirl::studio {
 
@@ -31,6 +32,9 @@ class LearnWorker : public QObject {
                      const styleirl::studio::CancelFlag& cancel, bool keep);
   // Builds one environment (cached) and reports its scenario's features.
   void describe(const QString& motion_library, const styleirl::studio::ProjectItem& environment);
+  // The project's motion as loaded (null: none yet); its scenario clips are what MDPs are built
+  // on, so they are the preview's and the recorder's MDPs too (mdp_cache.h).
+  void set_motion(const styleirl::studio::LoadedMotionPtr& motion);
 
  signals:
   void progress(const styleirl::studio::LearnProgress& progress);

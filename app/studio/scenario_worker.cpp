@@ -4,19 +4,17 @@
 #include <cmath>
 #include <limits>
 
-#include <QJsonDocument>
 #include <QThread>
 
 #include "core/learn/blend.h"
-#include "core/scenario/build_scenario.h"
 #include "core/solve/rollout.h"
 #include "core/util/parallel.h"
 
 namespace styleirl::studio {
 
 struct ScenarioWorker::Entry {
-  QByteArray key;
-  ScenarioMdpPtr mdp;
+  // Not kept alive by the worker: when the cache and the views let the MDP go, so does this.
+  std::weak_ptr<const ScenarioMdp> mdp;
   SolveWorkspace workspace;
   Solution last;
   bool warm = false;  // last holds a valid policy of mdp
@@ -118,34 +116,31 @@ void replay_examples(const PreviewRequest& r, const ScenarioMdp& mdp, PreviewRes
 }  // namespace
 
 ScenarioWorker::Entry* ScenarioWorker::mdp_for(const PreviewRequest& r, PreviewResult& out) {
-  const QByteArray key = QJsonDocument(r.environment.json).toJson(QJsonDocument::Compact) + '|' +
-                         QByteArray::number(reinterpret_cast<quintptr>(r.library.get()));
-  for (auto it = cache_.begin(); it != cache_.end(); ++it) {
-    if ((*it)->key != key) continue;
-    cache_.splice(cache_.begin(), cache_, it);
-    return cache_.front().get();
-  }
-  const auto t0 = Clock::now();
   Result<Environment> env = environment_of(r.environment);
   if (!env) {
     out.error = q(env.error());
     return nullptr;
   }
-  BuildOptions options;
-  options.cancel = &cancel_->cancel;
-  Result<ScenarioMdpPtr> mdp = build_scenario(*env, r.library, options);
-  if (!mdp) {
+  Result<MdpCache::Built> got = cache_->get(*env, r.library, &cancel_->cancel);
+  if (!got) {
     out.error = QStringLiteral("environment '%1': the MDP cannot be built: %2")
-                    .arg(r.environment.name, q(mdp.error()));
+                    .arg(r.environment.name, q(got.error()));
     return nullptr;
   }
+  out.mdp = got->mdp;
+  out.built = got->built;
+  out.build_seconds = got->seconds;
+  // The solver's state for this MDP, kept beside the shared cache; that of MDPs gone is dropped.
+  solves_.remove_if([](const std::shared_ptr<Entry>& e) { return e->mdp.expired(); });
+  for (auto it = solves_.begin(); it != solves_.end(); ++it) {
+    if ((*it)->mdp.lock() != got->mdp) continue;
+    solves_.splice(solves_.begin(), solves_, it);
+    return solves_.front().get();
+  }
   auto entry = std::make_shared<Entry>();
-  entry->key = key;
-  entry->mdp = *mdp;
-  cache_.push_front(entry);
-  while (static_cast<int>(cache_.size()) > kCacheSize) cache_.pop_back();
-  out.built = true;
-  out.build_seconds = since(t0);
+  entry->mdp = got->mdp;
+  solves_.push_front(entry);
+  while (static_cast<int>(solves_.size()) > kSolveStates) solves_.pop_back();
   return entry.get();
 }
 
@@ -165,8 +160,7 @@ void ScenarioWorker::preview(const PreviewRequest& r) {
   }
   Entry* e = mdp_for(r, *out);
   if (!e) return finish();
-  out->mdp = e->mdp;
-  const ScenarioMdp& mdp = *e->mdp;
+  const ScenarioMdp& mdp = *out->mdp;
   Result<std::vector<double>> w = request_weights(r, mdp);
   if (!w) {
     out->error = q(w.error());

@@ -1,8 +1,8 @@
 #pragma once
 // ScenarioWorker: previews a style in an environment off the UI thread (it lives on the
 // PreviewController's QThread). For a request it
-// 1. builds the environment's ScenarioMdp (build_scenario.h), or takes it from a bounded cache
-//    of built MDPs (shared_ptr<const>, never copied);
+// 1. takes the environment's ScenarioMdp from the studio's MdpCache (mdp_cache.h: built there
+//    on this thread when it is not in, shared_ptr<const>, never copied);
 // 2. solves the style's weights, or a blend of several styles' (blend.h, Lee & Popovic 2010,
 //    Figure 1f), warm from the last solution on that MDP (optimal_policy.h);
 // 3. rolls the policy out from a start and bakes the clips and warps into a ClipPath;
@@ -25,6 +25,7 @@
 
 #include "app/project/project_data.h"
 #include "app/studio/loaded_motion.h"
+#include "app/studio/mdp_cache.h"
 #include "app/studio/scenario_items.h"
 #include "core/scenario/clip_library.h"
 #include "core/scenario/scenario_mdp.h"
@@ -101,9 +102,11 @@ class ScenarioWorker : public QObject {
   Q_OBJECT
 
  public:
-  explicit ScenarioWorker(std::shared_ptr<PreviewCancel> cancel) : cancel_(std::move(cancel)) {}
-  // The most MDPs kept built (with their solver workspaces).
-  static constexpr int kCacheSize = 3;
+  explicit ScenarioWorker(std::shared_ptr<PreviewCancel> cancel,
+                          MdpCachePtr cache = MdpCache::shared())
+      : cancel_(std::move(cancel)), cache_(std::move(cache)) {}
+  // The most MDPs whose solver workspace and last solution are kept (for warm solves).
+  static constexpr int kSolveStates = 3;
 
  public slots:
   void preview(const styleirl::studio::PreviewRequest& request);
@@ -116,7 +119,8 @@ class ScenarioWorker : public QObject {
   Entry* mdp_for(const PreviewRequest& r, PreviewResult& out);
 
   std::shared_ptr<PreviewCancel> cancel_;
-  std::list<std::shared_ptr<Entry>> cache_;  // most recently used first
+  MdpCachePtr cache_;
+  std::list<std::shared_ptr<Entry>> solves_;  // most recently used first
 };
 
 }  // namespace styleirl::studio

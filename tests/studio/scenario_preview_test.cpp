@@ -83,7 +83,8 @@ PreviewRequest request_for(const ProjectItem& env, const QString& style, int gen
 
 struct Run {
   std::shared_ptr<PreviewCancel> cancel = std::make_shared<PreviewCancel>();
-  ScenarioWorker worker{cancel};
+  MdpCachePtr cache = std::make_shared<MdpCache>(3);  // each run its own, not the studio's
+  ScenarioWorker worker{cancel, cache};
   std::vector<PreviewResultPtr> results;
   Run() {
     QObject::connect(&worker, &ScenarioWorker::previewed,
@@ -244,9 +245,10 @@ TEST_CASE("the scenario worker skips a request a newer one superseded, and keeps
   run.cancel->latest.store(2);  // a newer request is out
   run.worker.preview(r);
   CHECK(run.results.empty());
-  // Cache: kCacheSize environments stay built; one more pushes the oldest out.
+  // Cache: its capacity of environments stay built; one more pushes the oldest out.
+  const int capacity = static_cast<int>(run.cache->capacity());
   std::vector<ScenarioMdpPtr> built;
-  for (int k = 0; k <= ScenarioWorker::kCacheSize; ++k) {
+  for (int k = 0; k <= capacity; ++k) {
     ProjectItem env = small_map();
     env.json.insert("gamma", 0.9 + 0.01 * k);
     const PreviewResultPtr p = run.go(request_for(env, QStringLiteral("playful"), 10 + k));
@@ -256,7 +258,7 @@ TEST_CASE("the scenario worker skips a request a newer one superseded, and keeps
     built.push_back(p->mdp);
   }
   ProjectItem newest = small_map();
-  newest.json.insert("gamma", 0.9 + 0.01 * ScenarioWorker::kCacheSize);
+  newest.json.insert("gamma", 0.9 + 0.01 * capacity);
   CHECK_FALSE(run.go(request_for(newest, QStringLiteral("playful"), 20))->built);
   ProjectItem oldest = small_map();
   oldest.json.insert("gamma", 0.9);
