@@ -84,4 +84,14 @@ Eigen::Matrix4f perspective(float fov_y, float aspect, float near_plane, float f
   return m;
 }
 
+std::optional<Eigen::Vector2f> OrbitCamera::project(const Eigen::Vector3f& point, float width,
+                                                    float height) const {
+  if (!(width > 0) || !(height > 0)) return std::nullopt;
+  const Eigen::Vector4f clip = projection(width / height) * view() * point.homogeneous();
+  if (clip.w() <= near_plane) return std::nullopt;
+  const Eigen::Vector3f ndc = clip.head<3>() / clip.w();
+  if ((ndc.head<2>().array().abs() > 1.0f).any()) return std::nullopt;
+  return Eigen::Vector2f((ndc.x() + 1) * 0.5f * width, (1 - ndc.y()) * 0.5f * height);
+}
+
 }  // namespace styleirl::render

@@ -5,6 +5,8 @@
 // keeps it in frame. Matrices are OpenGL's conventions (right-handed, clip z in [-1, 1]).
 // Plain C++: the viewport widget feeds it mouse deltas, tests drive it directly.
 
+#include <optional>
+
 #include <Eigen/Core>
 
 namespace styleirl::render {
@@ -36,6 +38,10 @@ class OrbitCamera {
   // The ray through a point of the viewport: x, y in pixels from the top left of a
   // width x height viewport (any consistent unit, logical or device pixels).
   Ray ray_through(float x, float y, float width, float height) const;
+  // Where a world point shows in a width x height viewport (pixels from the top left, as
+  // ray_through takes them); nullopt when it is behind the eye or outside the view.
+  std::optional<Eigen::Vector2f> project(const Eigen::Vector3f& point, float width,
+                                         float height) const;
 };
 
 Eigen::Matrix4f look_at(const Eigen::Vector3f& eye, const Eigen::Vector3f& target,

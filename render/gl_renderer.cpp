@@ -181,6 +181,11 @@ void GlRenderer::Impl::solids(QOpenGLFunctions* gl, const Scene& scene, float al
     mesh(gl, cube, translate_scale(b.min, b.max - b.min),
          override_color ? *override_color : b.color, alpha, lit);
   }
+  for (const Ball& b : scene.balls) {
+    if (b.alpha < 1) continue;  // blasts: translucent, drawn later, no shadow
+    mesh(gl, sphere, translate_scale(b.centre, Eigen::Vector3f::Constant(b.radius)),
+         override_color ? *override_color : b.color, alpha, lit);
+  }
   for (const Limb& l : scene.limbs) {
     const Rgb c = override_color ? *override_color : l.color;
     const Eigen::Vector3f r = Eigen::Vector3f::Constant(l.radius);
@@ -272,6 +277,12 @@ void GlRenderer::draw(const Scene& scene, const OrbitCamera& camera, int width, 
   glUniformMatrix4fv(d.u_flatten, 1, GL_FALSE, identity.data());
   glUniform3f(d.u_light, scene.light.x(), scene.light.y(), scene.light.z());
   d.ground_and_grid(this, scene);
+  // Slabs falling away are seen through the ground, down in their pits (drawn over next).
+  glDisable(GL_DEPTH_TEST);
+  for (const Box& b : scene.falling) {
+    d.mesh(this, d.cube, translate_scale(b.min, b.max - b.min), b.color, 1, 1);
+  }
+  glEnable(GL_DEPTH_TEST);
   // Translucent layers on the ground: shadows, then goal regions; they write no depth.
   glEnable(GL_BLEND);
   // The framebuffer's alpha stays 1: QOpenGLWidget composes it as premultiplied, and a
@@ -288,6 +299,16 @@ void GlRenderer::draw(const Scene& scene, const OrbitCamera& camera, int width, 
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   d.solids(this, scene, 1, 1, nullptr);
+  // Blasts over the solids, translucent, writing no depth.
+  glEnable(GL_BLEND);
+  glDepthMask(GL_FALSE);
+  for (const Ball& b : scene.balls) {
+    if (b.alpha >= 1) continue;
+    d.mesh(this, d.sphere, translate_scale(b.centre, Eigen::Vector3f::Constant(b.radius)), b.color,
+           b.alpha, 0.5f);
+  }
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
   d.program->release();
 }
 

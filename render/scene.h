@@ -4,6 +4,7 @@
 // environments, GlRenderer (gl_renderer.h) draws it, pick() (picking.h) finds what is under a
 // ray. A Scene is rebuilt every frame; it owns nothing but small vectors.
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -58,12 +59,33 @@ struct FloorTile {
   Rgb color;
 };
 
+// A ball: a bomb (solid, casts a shadow) or a blast (alpha < 1: translucent, no shadow).
+struct Ball {
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+  float radius = 0.1f;
+  Rgb color;
+  float alpha = 1;
+};
+
+// A short text at a point of the world (a bomb's or a tile's countdown), drawn over the picture
+// by the viewport widget.
+struct Label {
+  Eigen::Vector3f at = Eigen::Vector3f::Zero();
+  std::string text;
+  Rgb color;
+};
+
 struct Scene {
   Grid grid;
   std::vector<Limb> limbs;
   std::vector<Box> boxes;
   std::vector<FloorTile> tiles;  // under the paths and shadows
   std::vector<FloorPath> paths;
+  // Scenario hazards: bombs and blasts; floor slabs falling away, drawn through the ground
+  // (they fall into the pit a fallen tile's dark FloorTile marks) and never picked; labels.
+  std::vector<Ball> balls;
+  std::vector<Box> falling;
+  std::vector<Label> labels;
   bool shadows = true;
   Rgb background{0.80f, 0.83f, 0.87f};
   Rgb ground{0.90f, 0.90f, 0.88f};

@@ -139,3 +139,81 @@ Status SceneBuilder::add_heat_map(std::span<const float> values, int nx, int nz,
 }
 
 }  // namespace styleirl::render
+
+namespace styleirl::render {
+
+namespace {
+
+Rgb mix(const Rgb& a, const Rgb& b, float f) {
+  if (!(f > 0)) return a;
+  if (f >= 1) return b;
+  return {a.r + (b.r - a.r) * f, a.g + (b.g - a.g) * f, a.b + (b.b - a.b) * f};
+}
+
+bool unit(float f) { return std::isfinite(f) && f >= 0 && f <= 1; }
+
+}  // namespace
+
+Status SceneBuilder::add_bomb(const Eigen::Vector2f& at, int countdown, int fuse, float drop) {
+  if (!at.allFinite()) return Error{"bomb: a position that is not finite"};
+  if (countdown < 1 || fuse < 1) return Error{"bomb: countdown and fuse must be at least 1"};
+  if (!unit(drop)) return Error{"bomb: drop must be in [0, 1]"};
+  constexpr float kRadius = 0.16f, kDropHeight = 3.0f;
+  const float burnt =
+      fuse > 1 ? static_cast<float>(fuse - countdown) / static_cast<float>(fuse - 1) : 1.0f;
+  const float y = kRadius + (1 - drop) * (1 - drop) * kDropHeight;
+  scene_.balls.push_back({{at.x(), y, at.y()}, kRadius, mix(kBombColor, kBombHotColor, burnt), 1});
+  // The fuse's spark on top, and the countdown above it.
+  scene_.balls.push_back({{at.x(), y + kRadius + 0.03f, at.y()}, 0.045f, kBlastColor, 1});
+  scene_.labels.push_back({{at.x(), y + kRadius + 0.25f, at.y()},
+                           std::to_string(countdown),
+                           countdown == 1 ? kBombHotColor : Rgb{0.1f, 0.1f, 0.1f}});
+  return {};
+}
+
+Status SceneBuilder::add_blast(const Eigen::Vector2f& at, float radius, float age) {
+  if (!at.allFinite() || !std::isfinite(radius) || radius <= 0) {
+    return Error{"blast: a position that is not finite or a radius not above 0"};
+  }
+  if (!unit(age)) return Error{"blast: age must be in [0, 1]"};
+  if (age >= 1) return {};
+  const float r = radius * (0.25f + 0.75f * std::sqrt(age));
+  scene_.balls.push_back({{at.x(), 0.2f * r, at.y()}, r, kBlastColor, 0.75f * (1 - age)});
+  return {};
+}
+
+Status SceneBuilder::add_floor_tile(const Eigen::Vector2f& min, const Eigen::Vector2f& max,
+                                    int countdown, int warning, float fall) {
+  if (!min.allFinite() || !max.allFinite() || !(min.array() < max.array()).all()) {
+    return Error{"floor tile: min must be below max, both finite"};
+  }
+  if (!unit(fall)) return Error{"floor tile: fall must be in [0, 1]"};
+  if (countdown <= 0) {
+    scene_.tiles.push_back({min, max, kPitColor});
+    if (fall < 1) {
+      // The slab drops and shrinks into the pit.
+      const float depth = 1.5f * fall * fall, shrink = 0.35f * fall;
+      const Eigen::Vector2f inset = (max - min) * shrink * 0.5f;
+      Box slab;
+      slab.min = {min.x() + inset.x(), -depth - 0.06f, min.y() + inset.y()};
+      slab.max = {max.x() - inset.x(), -depth, max.y() - inset.y()};
+      slab.color = mix(kTileFallColor, kPitColor, fall);
+      scene_.falling.push_back(slab);
+    }
+    return {};
+  }
+  if (warning < 1 || countdown > warning) {
+    scene_.tiles.push_back({min, max, kTileColor});
+    return {};
+  }
+  const float near = warning > 1
+                         ? static_cast<float>(warning - countdown) / static_cast<float>(warning - 1)
+                         : 1.0f;
+  scene_.tiles.push_back({min, max, mix(kTileWarnColor, kTileFallColor, near)});
+  const Eigen::Vector2f c = (min + max) * 0.5f;
+  scene_.labels.push_back(
+      {{c.x(), 0.05f, c.y()}, std::to_string(countdown), Rgb{0.1f, 0.1f, 0.1f}});
+  return {};
+}
+
+}  // namespace styleirl::render

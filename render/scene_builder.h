@@ -38,6 +38,21 @@ class SceneBuilder {
   Status add_heat_map(std::span<const float> values, int nx, int nz, float cell,
                       const Eigen::Vector2f& origin);
 
+  // Scenario hazards (bombardment and falling floor), labelled with their countdowns in steps.
+  // A bomb on the ground at (x, z), countdown steps (>= 1) before it explodes; drop in [0, 1]
+  // is how far it has fallen from the sky (1: landed). Its colour warms as the fuse burns
+  // down (fuse: the steps from its drop to the blast).
+  Status add_bomb(const Eigen::Vector2f& at, int countdown, int fuse, float drop = 1);
+  // An explosion at (x, z) reaching radius metres; age in [0, 1] of its animation (it grows and
+  // fades; 1: gone, nothing is added).
+  Status add_blast(const Eigen::Vector2f& at, float radius, float age);
+  // A floor tile from (min_x, min_z) to (max_x, max_z) that falls in countdown steps (<= 0:
+  // fallen, a dark pit). Within warning steps of falling it is shaded from yellow to
+  // vermillion and labelled; fall in [0, 1) is how far through its fall a tile that has just
+  // fallen is (its slab sinking into the pit).
+  Status add_floor_tile(const Eigen::Vector2f& min, const Eigen::Vector2f& max, int countdown,
+                        int warning, float fall = 1);
+
   const Scene& scene() const { return scene_; }
   Scene take() { return std::move(scene_); }
 
@@ -56,6 +71,16 @@ inline constexpr Rgb kGoalColor{0.00f, 0.62f, 0.45f};
 // lightness as well as hue.
 inline constexpr Rgb kControllerPathColor{0.80f, 0.47f, 0.65f};
 inline constexpr Rgb kExamplePathColor{0.34f, 0.71f, 0.91f};
+// Hazards: bombs near black warming to vermillion as they near the blast, blasts orange, floor
+// tiles pale blue-grey, warned yellow to vermillion, fallen a dark pit (Okabe-Ito hues, told
+// apart by lightness too).
+inline constexpr Rgb kBombColor{0.16f, 0.16f, 0.18f};
+inline constexpr Rgb kBombHotColor{0.84f, 0.37f, 0.00f};
+inline constexpr Rgb kBlastColor{0.95f, 0.62f, 0.10f};
+inline constexpr Rgb kTileColor{0.74f, 0.78f, 0.84f};
+inline constexpr Rgb kTileWarnColor{0.94f, 0.89f, 0.26f};
+inline constexpr Rgb kTileFallColor{0.84f, 0.37f, 0.00f};
+inline constexpr Rgb kPitColor{0.08f, 0.08f, 0.10f};
 inline constexpr Rgb kHeatColors[] = {
     {0.27f, 0.00f, 0.33f}, {0.28f, 0.19f, 0.50f}, {0.21f, 0.36f, 0.55f}, {0.15f, 0.50f, 0.56f},
     {0.12f, 0.63f, 0.53f}, {0.29f, 0.76f, 0.43f}, {0.63f, 0.85f, 0.22f}, {0.99f, 0.91f, 0.15f}};

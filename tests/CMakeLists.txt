@@ -199,7 +199,8 @@ set_tests_properties("style: includes keep the layers" PROPERTIES LABELS style
 
 if(STYLEIRL_STUDIO)
 # render/: the Scene builder, the camera and CPU picking, with no display (labelled render).
-add_executable(styleirl_render_tests render/scene_builder_test.cpp render/picking_test.cpp)
+add_executable(styleirl_render_tests render/scene_builder_test.cpp render/picking_test.cpp
+  render/hazards_test.cpp)
 target_link_libraries(styleirl_render_tests PRIVATE styleirl_render_scene styleirl_catch_main)
 styleirl_warnings(styleirl_render_tests)
 catch_discover_tests(styleirl_render_tests TEST_PREFIX "render: " PROPERTIES LABELS render)
@@ -208,7 +209,8 @@ catch_discover_tests(styleirl_render_tests TEST_PREFIX "render: " PROPERTIES LAB
 # Xvfb (24-bit, 1600x1000; Qt's offscreen platform has no OpenGL), one at a time so that no two
 # xvfb-run pick the same display.
 add_executable(styleirl_studio_tests studio/project_file_test.cpp studio/playback_test.cpp
-  studio/recording_test.cpp studio/scenario_preview_test.cpp studio/learn_settings_test.cpp)
+  studio/recording_test.cpp studio/scenario_preview_test.cpp studio/learn_settings_test.cpp
+  studio/mdp_cache_test.cpp studio/hazard_overlays_test.cpp)
 target_link_libraries(styleirl_studio_tests PRIVATE styleirl_studio_lib styleirl_catch_main)
 target_compile_definitions(styleirl_studio_tests PRIVATE STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 styleirl_warnings(styleirl_studio_tests)

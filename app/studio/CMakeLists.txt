@@ -21,6 +21,7 @@ add_library(styleirl_studio_lib STATIC
   example_items.cpp
   examples_dock.cpp
   export_menu.cpp
+  hazard_overlays.cpp
   help_dialogs.cpp
   inspector_dock.cpp
   learn_controller.cpp
@@ -34,6 +35,7 @@ add_library(styleirl_studio_lib STATIC
   main_window_file.cpp
   main_window_menus.cpp
   main_window_preview.cpp
+  mdp_cache.cpp
   motion_controller.cpp
   motion_worker.cpp
   playback.cpp

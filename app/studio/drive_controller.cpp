@@ -122,6 +122,11 @@ DriveController::DriveController(QWidget* window, ViewportWidget* viewport, Play
   }
   connect(playback_, &Playback::path_changed, this, [this] {
     if (playback_->path().get() != shown_path_) shown_mdp_.reset();
+    // A recording's take, as it grows: the viewport draws its hazards too.
+    if (session_.active()) {
+      set_shown_trajectory(session_.recording()->mdp_ptr(),
+                           session_.recording()->playback_trajectory());
+    }
   });
 
   autosave_ = new Autosave(recovery_folder(), this);
@@ -317,18 +322,34 @@ void DriveController::set_shown_trajectory(const ScenarioMdpPtr& mdp, const Traj
   shown_mdp_ = mdp;
   shown_ = t;
   shown_path_ = playback_->path().get();
+  std::vector<StateId> states;
+  for (const Step& step : t.steps) states.push_back(step.state);
+  viewport_->set_shown_states(mdp, states, shown_path_);
 }
 
 bool DriveController::take_over() {
   if (session_.active()) return false;
-  const int k = playback_->current_clip();
-  if (!shown_mdp_ || playback_->clock().playing() || k < 0 ||
-      k >= static_cast<int>(shown_.steps.size())) {
-    log_->warning(tr("Take over: pause the preview where you want to take over first"));
+  if (!shown_mdp_) {
+    log_->warning(
+        tr("Take over: preview a style (or play a recording) first, then press T "
+           "where the character should do better"));
     return false;
   }
-  log_->info(tr("Taking over at clip %1").arg(k + 1));
-  return start_recording_from(shown_mdp_, shown_.steps[static_cast<size_t>(k)].state);
+  // Playing or paused alike: the moment shown is where the designer takes over.
+  if (playback_->clock().playing()) playback_->pause();
+  const int k = playback_->current_clip();
+  if (k < 0 || k >= static_cast<int>(shown_.steps.size())) {
+    log_->warning(tr("Take over: the take has no state at this moment"));
+    return false;
+  }
+  const StateId from = shown_.steps[static_cast<size_t>(k)].state;
+  if (shown_mdp_->is_goal(from)) {
+    log_->warning(tr("Take over: the character is in the goal here; go back a little"));
+    return false;
+  }
+  log_->info(
+      tr("Taking over at clip %1 (%2 s)").arg(k + 1).arg(playback_->clock().time(), 0, 'f', 2));
+  return start_recording_from(shown_mdp_, from);
 }
 
 bool DriveController::begin(const ScenarioMdpPtr& mdp, StateId state) {

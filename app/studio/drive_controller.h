@@ -91,8 +91,9 @@ class DriveController : public QObject {
   // preview's rollout (the scenario worker's) or the last recording. Cleared when another path
   // plays.
   void set_shown_trajectory(const ScenarioMdpPtr& mdp, const Trajectory& t);
-  // T: with the playback paused on a shown trajectory, records from the state its current clip
-  // starts in. False (logged) when there is none.
+  // T: on a shown trajectory (the preview playing or paused, or a recording played back),
+  // pauses the playback and records from the state the clip shown starts in: the state the
+  // character is in at that moment. False (logged) when nothing is shown, or it is the goal.
   bool take_over();
   void stop_recording();
 

@@ -8,8 +8,10 @@
 
 #include "app/studio/blend_dock.h"
 #include "app/studio/clip_browser_dock.h"
+#include "app/studio/drive_controller.h"
 #include "app/studio/environments_dock.h"
 #include "app/studio/examples_dock.h"
+#include "app/studio/learning_dock.h"
 #include "app/studio/main_window.h"
 #include "app/studio/motion_controller.h"
 #include "app/studio/playback.h"
@@ -30,8 +32,18 @@ void MainWindow::create_preview() {
   connect(motion_, &MotionController::library_changed, preview_, [this](const LoadedMotionPtr& m) {
     preview_->set_library(m ? m->scenario_clips : nullptr);
   });
+  // The learner builds on the same clips, so it shares the preview's MDPs (mdp_cache.h).
+  connect(motion_, &MotionController::library_changed, learning_dock_->controller(),
+          &LearnController::set_motion);
   connect(preview_, &PreviewController::path_ready, playback_, &Playback::set_path);
   connect(preview_, &PreviewController::path_ready, playback_, &Playback::play);
+  // What the preview plays in MDP terms: Take Over (T) records from its state at the moment
+  // shown, and the viewport draws its bombs and floor tiles.
+  connect(preview_, &PreviewController::path_ready, drive_, [this] {
+    if (const PreviewResultPtr& r = preview_->current()) {
+      drive_->set_shown_trajectory(r->mdp, r->trajectory);
+    }
+  });
   connect(preview_, &PreviewController::previewed, this, [this](const PreviewResultPtr& r) {
     viewport_->set_preview(r);
     for (const QString& p : r->example_problems) log_->warning(p);

@@ -5,8 +5,10 @@
 #include <QLabel>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QPainter>
 #include <QWheelEvent>
 
+#include "app/studio/hazard_overlays.h"
 #include "app/studio/playback.h"
 #include "render/picking.h"
 #include "render/scene_builder.h"
@@ -70,6 +72,9 @@ render::Scene ViewportWidget::build_scene() const {
   if (preview_ && playback_->path() == preview_->path) {
     add_preview_overlays(*preview_, overlays_, builder);
   }
+  if (shown_mdp_ && playback_->path() && playback_->path().get() == shown_path_) {
+    add_hazards(*shown_mdp_, shown_states_, *playback_->path(), playback_->clock().time(), builder);
+  }
   if (const ClipPathPtr& path = playback_->path()) {
     const std::vector<Eigen::Vector3d> positions = playback_->world_positions();
     (void)builder.add_character(path->motion().skeleton, positions);
@@ -101,8 +106,51 @@ void ViewportWidget::paintGL() {
   playback_->tick();
   update_follow();
   const qreal dpr = devicePixelRatioF();
-  renderer_.draw(build_scene(), camera_, static_cast<int>(std::lround(width() * dpr)),
+  const render::Scene scene = build_scene();
+  renderer_.draw(scene, camera_, static_cast<int>(std::lround(width() * dpr)),
                  static_cast<int>(std::lround(height() * dpr)));
+  if (!scene.labels.empty()) draw_labels(scene);
+}
+
+void ViewportWidget::draw_labels(const render::Scene& scene) {
+  QPainter painter(this);
+  painter.setRenderHint(QPainter::Antialiasing);
+  QFont font = painter.font();
+  font.setBold(true);
+  font.setPointSizeF(font.pointSizeF() * 1.15);
+  painter.setFont(font);
+  const QFontMetrics metrics(font);
+  for (const render::Label& l : scene.labels) {
+    const std::optional<Eigen::Vector2f> at =
+        camera_.project(l.at, static_cast<float>(width()), static_cast<float>(height()));
+    if (!at) continue;
+    const QString text = QString::fromStdString(l.text);
+    QRectF box = metrics.boundingRect(text).adjusted(-4, -1, 4, 1);
+    box.moveCenter(QPointF(at->x(), at->y()));
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(255, 255, 255, 215));
+    painter.drawRoundedRect(box, 3, 3);
+    painter.setPen(QColor::fromRgbF(l.color.r, l.color.g, l.color.b));
+    painter.drawText(box, Qt::AlignCenter, text);
+  }
+}
+
+void ViewportWidget::set_shown_states(const std::shared_ptr<const ScenarioMdp>& mdp,
+                                      const std::vector<StateId>& states, const void* path) {
+  shown_mdp_ = mdp;
+  shown_states_ = states;
+  shown_path_ = path;
+  update_state_label();
+  update();
+}
+
+QString ViewportWidget::hazard_line(int k) const {
+  if (!shown_mdp_ || playback_->path().get() != shown_path_ || k < 0 ||
+      k >= static_cast<int>(shown_states_.size())) {
+    return {};
+  }
+  const QString text = hazard_state_text(*shown_mdp_, shown_states_[static_cast<size_t>(k)]);
+  return text.isEmpty() ? text : QStringLiteral("\n") + text;
 }
 
 void ViewportWidget::update_state_label() {
@@ -126,7 +174,8 @@ void ViewportWidget::update_state_label() {
           .arg(static_cast<int>(std::floor(root.x() / grid_cell_)))
           .arg(static_cast<int>(std::floor(root.z() / grid_cell_))) +
       (preview_ && path == preview_->path ? QStringLiteral("\n") + preview_state_text(*preview_, k)
-                                          : QString()));
+                                          : QString()) +
+      hazard_line(k));
   state_label_->adjustSize();
 }
 

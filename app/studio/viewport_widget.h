@@ -15,6 +15,7 @@ class QLabel;
 
 #include "app/studio/environment_shapes.h"
 #include "app/studio/preview_overlays.h"
+#include "core/scenario/scenario_mdp.h"
 #include "render/camera.h"
 #include "render/gl_renderer.h"
 #include "render/scene.h"
@@ -51,6 +52,11 @@ class ViewportWidget : public QOpenGLWidget {
   // The preview whose paths, values and state the overlays show while its take plays.
   void set_preview(const styleirl::studio::PreviewResultPtr& preview);
   void set_overlays(const styleirl::studio::OverlayToggles& toggles);
+  // The MDP states the take `path` plays (its clip k from states[k]): while that take plays, the
+  // scenario's bombs and floor tiles are drawn at the playback's time and the state overlay
+  // gives their timers (hazard_overlays.h). Null mdp: none.
+  void set_shown_states(const std::shared_ptr<const styleirl::ScenarioMdp>& mdp,
+                        const std::vector<styleirl::StateId>& states, const void* path);
 
  public:
   const OverlayToggles& overlays() const { return overlays_; }
@@ -74,12 +80,17 @@ class ViewportWidget : public QOpenGLWidget {
   void update_follow();
   QString describe_pick(float x, float y) const;
   void update_state_label();
+  void draw_labels(const render::Scene& scene);
+  QString hazard_line(int k) const;  // the state overlay's bomb or tile timers at clip k
 
   Playback* playback_;
   render::GlRenderer renderer_;
   render::OrbitCamera camera_;
   EnvironmentShapes shapes_;
   PreviewResultPtr preview_;
+  std::shared_ptr<const ScenarioMdp> shown_mdp_;
+  std::vector<StateId> shown_states_;
+  const void* shown_path_ = nullptr;
   OverlayToggles overlays_;
   double grid_cell_ = 0.5;
   bool shadows_ = true, follow_ = true, show_state_ = false, continuous_ = false, snap_ = true;
