@@ -5,7 +5,6 @@
 #include <QLabel>
 #include <QMouseEvent>
 #include <QOpenGLContext>
-#include <QPainter>
 #include <QWheelEvent>
 
 #include "app/studio/hazard_overlays.h"
@@ -109,30 +108,39 @@ void ViewportWidget::paintGL() {
   const render::Scene scene = build_scene();
   renderer_.draw(scene, camera_, static_cast<int>(std::lround(width() * dpr)),
                  static_cast<int>(std::lround(height() * dpr)));
-  if (!scene.labels.empty()) draw_labels(scene);
+  draw_labels(scene);
 }
 
 void ViewportWidget::draw_labels(const render::Scene& scene) {
-  QPainter painter(this);
-  painter.setRenderHint(QPainter::Antialiasing);
-  QFont font = painter.font();
-  font.setBold(true);
-  font.setPointSizeF(font.pointSizeF() * 1.15);
-  painter.setFont(font);
-  const QFontMetrics metrics(font);
+  // Child labels over the GL picture (as the state overlay): they show in grabs and screenshots
+  // alike. One per scene label, reused from frame to frame.
+  size_t used = 0;
   for (const render::Label& l : scene.labels) {
     const std::optional<Eigen::Vector2f> at =
         camera_.project(l.at, static_cast<float>(width()), static_cast<float>(height()));
     if (!at) continue;
-    const QString text = QString::fromStdString(l.text);
-    QRectF box = metrics.boundingRect(text).adjusted(-4, -1, 4, 1);
-    box.moveCenter(QPointF(at->x(), at->y()));
-    painter.setPen(Qt::NoPen);
-    painter.setBrush(QColor(255, 255, 255, 215));
-    painter.drawRoundedRect(box, 3, 3);
-    painter.setPen(QColor::fromRgbF(l.color.r, l.color.g, l.color.b));
-    painter.drawText(box, Qt::AlignCenter, text);
+    if (used == labels_.size()) {
+      auto* label = new QLabel(this);
+      label->setObjectName(QStringLiteral("HazardLabel"));
+      label->setAttribute(Qt::WA_TransparentForMouseEvents);
+      labels_.push_back(label);
+    }
+    QLabel* label = labels_[used++];
+    const QString color = QColor::fromRgbF(l.color.r, l.color.g, l.color.b).name();
+    if (label->property("color").toString() != color) {  // a style sheet costs: only on change
+      label->setProperty("color", color);
+      label->setStyleSheet(QStringLiteral("QLabel { background: rgba(255, 255, 255, 215); "
+                                          "color: %1; font-weight: bold; padding: 0px 4px; "
+                                          "border-radius: 3px; }")
+                               .arg(color));
+    }
+    label->setText(QString::fromStdString(l.text));
+    label->adjustSize();
+    label->move(static_cast<int>(at->x()) - label->width() / 2,
+                static_cast<int>(at->y()) - label->height() / 2);
+    label->show();
   }
+  for (size_t i = used; i < labels_.size(); ++i) labels_[i]->hide();
 }
 
 void ViewportWidget::set_shown_states(const std::shared_ptr<const ScenarioMdp>& mdp,

@@ -98,6 +98,7 @@ class ViewportWidget : public QOpenGLWidget {
   bool dragged_ = false;
   QElapsedTimer frame_timer_;
   QLabel* state_label_ = nullptr;  // the state overlay, a child widget over the GL picture
+  std::vector<QLabel*> labels_;    // the scene's labels (bomb and tile countdowns), children too
 };
 
 }  // namespace styleirl::studio
