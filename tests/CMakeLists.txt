@@ -286,7 +286,7 @@ target_compile_definitions(styleirl_studio_export_tests PRIVATE
 studio_gui_tests(styleirl_studio_drive_tests studio/drive_test.cpp
   keyboardRecordingFollowsTheRuleAndReplays navigationStickSetsTheDesiredDirection
   gamepadRecordingPausesWhenUnplugged scriptRecordingFollowsTheRule killedRecordingIsRecovered
-  takeOverFromThePausedPreview driveBindingsAreInTheShortcutSheet)
+  takeOverFromThePausedPreview takeOverFromThePlayingPreview driveBindingsAreInTheShortcutSheet)
 target_link_libraries(styleirl_studio_drive_tests PRIVATE SDL2::SDL2)
 target_compile_definitions(styleirl_studio_drive_tests PRIVATE
   STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STYLEIRL_STUDIO_BIN="$<TARGET_FILE:styleirl-studio>")

@@ -12,6 +12,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
@@ -27,8 +28,10 @@
 #include "app/studio/examples_dock.h"
 #include "app/studio/input/recording_journal.h"
 #include "app/studio/main_window.h"
+#include "app/studio/mdp_cache.h"
 #include "app/studio/motion_controller.h"
 #include "app/studio/playback.h"
+#include "app/studio/preview_controller.h"
 #include "app/studio/viewport_widget.h"
 #include "core/scenario/examples.h"
 #include "core/scenario/steering.h"
@@ -52,6 +55,28 @@ QString project_copy(const QTemporaryDir& dir) {
   QJsonObject lib = o.value(QLatin1String("motion_library")).toObject();
   lib.insert(QLatin1String("path"), QStringLiteral(STYLEIRL_SOURCE_DIR "/assets/motions"));
   o.insert(QLatin1String("motion_library"), lib);
+  return write_file(dir, QStringLiteral("drive.styleirl"), QJsonDocument(o).toJson());
+}
+
+// project_copy with the demo project's map style "playful", which previews on its map.
+QString project_with_style(const QTemporaryDir& dir) {
+  const QString copy = project_copy(dir);
+  QFile demo(QStringLiteral(STYLEIRL_SOURCE_DIR "/assets/projects/demo.styleirl"));
+  QFile in(copy);
+  if (copy.isEmpty() || !demo.open(QIODevice::ReadOnly) || !in.open(QIODevice::ReadOnly)) {
+    return {};
+  }
+  QJsonObject o = QJsonDocument::fromJson(in.readAll()).object();
+  in.close();
+  QJsonArray styles;
+  for (const QJsonValue& st :
+       QJsonDocument::fromJson(demo.readAll()).object().value(QLatin1String("styles")).toArray()) {
+    if (st.toObject().value(QLatin1String("name")).toString() == QLatin1String("playful")) {
+      styles.append(st);
+    }
+  }
+  if (styles.isEmpty()) return {};
+  o.insert(QLatin1String("styles"), styles);
   return write_file(dir, QStringLiteral("drive.styleirl"), QJsonDocument(o).toJson());
 }
 
@@ -404,6 +429,8 @@ class DriveTest : public QObject {
     QVERIFY(w);
     DriveController* d = w->drive();
     ViewportWidget* v = w->viewport();
+    QVERIFY(!d->take_over());  // the wander plays: no MDP state to take over from
+    QVERIFY(!d->recording());
     QTest::keyClick(v, Qt::Key_R);
     QTRY_VERIFY_WITH_TIMEOUT(d->recording(), 30000);
     QTest::keyPress(v, Qt::Key_W);
@@ -412,7 +439,6 @@ class DriveTest : public QObject {
     const std::vector<Trajectory> pieces = d->session()->recording()->pieces();
     QTest::keyClick(v, Qt::Key_R);
     QVERIFY(!d->recording());
-    QVERIFY(!d->take_over());  // playing: nothing to take over from yet
     // Pause the recording's playback inside its fourth clip and take over there.
     w->playback()->pause();
     const ClipPath& path = *w->playback()->path();
@@ -442,6 +468,86 @@ class DriveTest : public QObject {
     QVERIFY(w->document()->undo_stack()->undoText().startsWith(QStringLiteral("Delete")));
     w->document()->undo_stack()->undo();
     QCOMPARE(w->document()->data().examples.size(), n);
+  }
+
+  // Refinement (issue 18): while a style previews, T takes over at the moment shown, from the
+  // state the character is in there; the designer steers with a (virtual) pad and stops, and
+  // the correction is an example in that environment that replays exactly. The preview's MDP
+  // is the recorder's: the shared cache built it once.
+  void takeOverFromThePlayingPreview() {
+    QTemporaryDir dir;
+    const QString project = project_with_style(dir);
+    QVERIFY(!project.isEmpty());
+    MainWindow* w = open(QStringLiteral("Open map"), project);
+    QVERIFY(w);
+    DriveController* d = w->drive();
+    ViewportWidget* v = w->viewport();
+    QTRY_VERIFY_WITH_TIMEOUT(w->preview()->current() && !w->preview()->busy(), 120000);
+    const PreviewResultPtr r = w->preview()->current();
+    QCOMPARE(r->label, QStringLiteral("playful in Open map"));
+    // One MDP object for the preview and the recorder (the shared cache's), whichever asked first.
+    QCOMPARE(r->mdp.get(), d->mdp().get());
+    const int builds = MdpCache::shared()->builds();
+    QCOMPARE(w->playback()->path(), r->path);
+
+    // Let the preview play into its third clip, then T while it plays.
+    const ClipPath& path = *r->path;
+    QVERIFY(path.num_clips() > 4);
+    QTRY_VERIFY_WITH_TIMEOUT(w->playback()->current_clip() >= 2, 30000);
+    QVERIFY(w->playback()->clock().playing());
+    int clip_at_t = -1;
+    double t = -1;
+    const QMetaObject::Connection paused =
+        connect(w->playback(), &Playback::playing_changed, this, [&](bool playing) {
+          if (playing || clip_at_t >= 0) return;
+          clip_at_t = w->playback()->current_clip();
+          t = w->playback()->clock().time();
+        });
+    QTest::keyClick(v, Qt::Key_T);
+    disconnect(paused);
+    QVERIFY(d->recording());
+    QVERIFY(clip_at_t >= 2);
+    QVERIFY(t >= path.clip_start(clip_at_t) / path.motion().fps);
+    const StateId from = r->trajectory.steps[static_cast<size_t>(clip_at_t)].state;
+    QCOMPARE(d->session()->recording()->start(), from);
+    QCOMPARE(d->mode(), DriveController::Mode::drive);
+
+    // The correction, steered with the virtual pad: stick right, then R stops it.
+    SDL_VirtualJoystickDesc desc;
+    SDL_zero(desc);
+    desc.version = SDL_VIRTUAL_JOYSTICK_DESC_VERSION;
+    desc.type = SDL_JOYSTICK_TYPE_GAMECONTROLLER;
+    desc.naxes = SDL_CONTROLLER_AXIS_MAX;
+    desc.nbuttons = SDL_CONTROLLER_BUTTON_MAX;
+    desc.name = "Take-over pad";
+    QVERIFY(SDL_JoystickAttachVirtualEx(&desc) >= 0);
+    QTRY_VERIFY_WITH_TIMEOUT(d->input_description().contains(QStringLiteral("Take-over pad")),
+                             5000);
+    SDL_Joystick* pad = SDL_JoystickFromInstanceID(SDL_JoystickGetDeviceInstanceID(0));
+    QVERIFY(pad);
+    SDL_JoystickSetVirtualAxis(pad, SDL_CONTROLLER_AXIS_LEFTX, 32767);
+    QTRY_VERIFY_WITH_TIMEOUT(steps_of(d) >= 4, 60000);
+    const StateId start = d->session()->recording()->start();
+    const std::vector<RecordedStep> steps = d->session()->recording()->steps();
+    const std::vector<Trajectory> correction = d->session()->recording()->pieces();
+    int right = 0;
+    for (const RecordedStep& step : steps) right += step.input.x > 0.99f ? 1 : 0;
+    QVERIFY(right >= 2);
+    const qsizetype before = w->document()->data().examples.size();
+    QTest::keyClick(v, Qt::Key_R);
+    QVERIFY(!d->recording());
+    SDL_JoystickDetachVirtual(0);
+    check_rule(*r->mdp, start, steps, v->camera().yaw);
+
+    // One example more, in the previewed environment, starting where the preview was at t.
+    QCOMPARE(w->document()->data().examples.size(), before + 1);
+    QVERIFY(w->document()->undo_stack()->undoText().startsWith(QStringLiteral("Record")));
+    const ProjectItem& added = w->document()->data().examples.back();
+    QCOMPARE(added.json.value(QLatin1String("environment")).toString(), QStringLiteral("Open map"));
+    QCOMPARE(correction.front().steps.front().state, from);
+    check_replay(*r->mdp, {added}, correction);
+    QCOMPARE(MdpCache::shared()->builds(), builds);  // taking over built nothing
+    window_.reset();  // before dir goes: the project's lock file is in it
   }
 
   void driveBindingsAreInTheShortcutSheet() {
