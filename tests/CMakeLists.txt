@@ -202,7 +202,8 @@ set_tests_properties("style: includes keep the layers" PROPERTIES LABELS style
 
 if(STYLEIRL_STUDIO)
 # render/: the Scene builder, the camera and CPU picking, with no display (labelled render).
-add_executable(styleirl_render_tests render/scene_builder_test.cpp render/picking_test.cpp)
+add_executable(styleirl_render_tests render/scene_builder_test.cpp render/picking_test.cpp
+  render/hazards_test.cpp)
 target_link_libraries(styleirl_render_tests PRIVATE styleirl_render_scene styleirl_catch_main)
 styleirl_warnings(styleirl_render_tests)
 catch_discover_tests(styleirl_render_tests TEST_PREFIX "render: " PROPERTIES LABELS render)
@@ -213,7 +214,8 @@ catch_discover_tests(styleirl_render_tests TEST_PREFIX "render: " PROPERTIES LAB
 add_executable(styleirl_studio_tests studio/project_file_test.cpp studio/playback_test.cpp
   studio/recording_test.cpp studio/scenario_preview_test.cpp studio/learn_settings_test.cpp
   studio/environment_edits_test.cpp
-  studio/compare_controller_test.cpp)
+  studio/compare_controller_test.cpp
+  studio/mdp_cache_test.cpp studio/hazard_overlays_test.cpp)
 target_link_libraries(styleirl_studio_tests PRIVATE styleirl_studio_lib styleirl_catch_main)
 target_compile_definitions(styleirl_studio_tests PRIVATE STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 styleirl_warnings(styleirl_studio_tests)
@@ -315,7 +317,7 @@ set_tests_properties("studio: window: realMotionComesThroughTheHelper" PROPERTIE
 studio_gui_tests(styleirl_studio_drive_tests studio/drive_test.cpp
   keyboardRecordingFollowsTheRuleAndReplays navigationStickSetsTheDesiredDirection
   gamepadRecordingPausesWhenUnplugged scriptRecordingFollowsTheRule killedRecordingIsRecovered
-  takeOverFromThePausedPreview driveBindingsAreInTheShortcutSheet)
+  takeOverFromThePausedPreview takeOverFromThePlayingPreview driveBindingsAreInTheShortcutSheet)
 target_link_libraries(styleirl_studio_drive_tests PRIVATE SDL2::SDL2)
 target_compile_definitions(styleirl_studio_drive_tests PRIVATE
   STYLEIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STYLEIRL_STUDIO_BIN="$<TARGET_FILE:styleirl-studio>")

@@ -32,6 +32,7 @@ add_library(styleirl_studio_lib STATIC
   example_items.cpp
   examples_dock.cpp
   export_menu.cpp
+  hazard_overlays.cpp
   help_dialogs.cpp
   helper_import.cpp
   inspector_dock.cpp
@@ -49,6 +50,7 @@ add_library(styleirl_studio_lib STATIC
   main_window_menus.cpp
   main_window_environment.cpp
   main_window_preview.cpp
+  mdp_cache.cpp
   motion_controller.cpp
   motion_worker.cpp
   playback.cpp

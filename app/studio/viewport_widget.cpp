@@ -7,6 +7,7 @@
 #include <QOpenGLContext>
 #include <QWheelEvent>
 
+#include "app/studio/hazard_overlays.h"
 #include "app/studio/playback.h"
 #include "render/picking.h"
 #include "render/scene_builder.h"
@@ -72,6 +73,9 @@ render::Scene ViewportWidget::build_scene() const {
   }
   for (const render::FloorPath& p : extra_paths_)
     (void)builder.add_path(p.points, p.color, p.width);
+  if (shown_mdp_ && playback_->path() && playback_->path().get() == shown_path_) {
+    add_hazards(*shown_mdp_, shown_states_, *playback_->path(), playback_->clock().time(), builder);
+  }
   if (const ClipPathPtr& path = playback_->path()) {
     const std::vector<Eigen::Vector3d> positions = playback_->world_positions();
     (void)builder.add_character(path->motion().skeleton, positions);
@@ -105,8 +109,60 @@ void ViewportWidget::paintGL() {
   playback_->tick();
   update_follow();
   const qreal dpr = devicePixelRatioF();
-  renderer_.draw(build_scene(), camera_, static_cast<int>(std::lround(width() * dpr)),
+  const render::Scene scene = build_scene();
+  renderer_.draw(scene, camera_, static_cast<int>(std::lround(width() * dpr)),
                  static_cast<int>(std::lround(height() * dpr)));
+  draw_labels(scene);
+}
+
+void ViewportWidget::draw_labels(const render::Scene& scene) {
+  // Child labels over the GL picture (as the state overlay): they show in grabs and screenshots
+  // alike. One per scene label, reused from frame to frame.
+  size_t used = 0;
+  for (const render::Label& l : scene.labels) {
+    const std::optional<Eigen::Vector2f> at =
+        camera_.project(l.at, static_cast<float>(width()), static_cast<float>(height()));
+    if (!at) continue;
+    if (used == labels_.size()) {
+      auto* label = new QLabel(this);
+      label->setObjectName(QStringLiteral("HazardLabel"));
+      label->setAttribute(Qt::WA_TransparentForMouseEvents);
+      labels_.push_back(label);
+    }
+    QLabel* label = labels_[used++];
+    const QString color = QColor::fromRgbF(l.color.r, l.color.g, l.color.b).name();
+    if (label->property("color").toString() != color) {  // a style sheet costs: only on change
+      label->setProperty("color", color);
+      label->setStyleSheet(QStringLiteral("QLabel { background: rgba(255, 255, 255, 215); "
+                                          "color: %1; font-weight: bold; padding: 0px 4px; "
+                                          "border-radius: 3px; }")
+                               .arg(color));
+    }
+    label->setText(QString::fromStdString(l.text));
+    label->adjustSize();
+    label->move(static_cast<int>(at->x()) - label->width() / 2,
+                static_cast<int>(at->y()) - label->height() / 2);
+    label->show();
+  }
+  for (size_t i = used; i < labels_.size(); ++i) labels_[i]->hide();
+}
+
+void ViewportWidget::set_shown_states(const std::shared_ptr<const ScenarioMdp>& mdp,
+                                      const std::vector<StateId>& states, const void* path) {
+  shown_mdp_ = mdp;
+  shown_states_ = states;
+  shown_path_ = path;
+  update_state_label();
+  update();
+}
+
+QString ViewportWidget::hazard_line(int k) const {
+  if (!shown_mdp_ || playback_->path().get() != shown_path_ || k < 0 ||
+      k >= static_cast<int>(shown_states_.size())) {
+    return {};
+  }
+  const QString text = hazard_state_text(*shown_mdp_, shown_states_[static_cast<size_t>(k)]);
+  return text.isEmpty() ? text : QStringLiteral("\n") + text;
 }
 
 void ViewportWidget::update_state_label() {
@@ -130,7 +186,8 @@ void ViewportWidget::update_state_label() {
           .arg(static_cast<int>(std::floor(root.x() / grid_cell_)))
           .arg(static_cast<int>(std::floor(root.z() / grid_cell_))) +
       (preview_ && path == preview_->path ? QStringLiteral("\n") + preview_state_text(*preview_, k)
-                                          : QString()));
+                                          : QString()) +
+      hazard_line(k));
   state_label_->adjustSize();
 }
 

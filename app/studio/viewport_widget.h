@@ -17,6 +17,7 @@ class QLabel;
 
 #include "app/studio/environment_shapes.h"
 #include "app/studio/preview_overlays.h"
+#include "core/scenario/scenario_mdp.h"
 #include "render/camera.h"
 #include "render/gl_renderer.h"
 #include "render/scene.h"
@@ -59,6 +60,11 @@ class ViewportWidget : public QOpenGLWidget {
   void set_overlays(const styleirl::studio::OverlayToggles& toggles);
   // Paths drawn on the floor beside the preview's (Compare: the other side's controller path).
   void set_extra_paths(const std::vector<render::FloorPath>& paths);
+  // The MDP states the take `path` plays (its clip k from states[k]): while that take plays, the
+  // scenario's bombs and floor tiles are drawn at the playback's time and the state overlay
+  // gives their timers (hazard_overlays.h). Null mdp: none.
+  void set_shown_states(const std::shared_ptr<const styleirl::ScenarioMdp>& mdp,
+                        const std::vector<styleirl::StateId>& states, const void* path);
 
  public:
   const OverlayToggles& overlays() const { return overlays_; }
@@ -82,12 +88,17 @@ class ViewportWidget : public QOpenGLWidget {
   void update_follow();
   QString describe_pick(float x, float y) const;
   void update_state_label();
+  void draw_labels(const render::Scene& scene);
+  QString hazard_line(int k) const;  // the state overlay's bomb or tile timers at clip k
 
   Playback* playback_;
   render::GlRenderer renderer_;
   render::OrbitCamera camera_;
   EnvironmentShapes shapes_;
   PreviewResultPtr preview_;
+  std::shared_ptr<const ScenarioMdp> shown_mdp_;
+  std::vector<StateId> shown_states_;
+  const void* shown_path_ = nullptr;
   OverlayToggles overlays_;
   std::vector<render::FloorPath> extra_paths_;
   double grid_cell_ = 0.5;
@@ -97,6 +108,7 @@ class ViewportWidget : public QOpenGLWidget {
   QElapsedTimer frame_timer_;
   std::function<void(render::Scene&)> decorate_;
   QLabel* state_label_ = nullptr;  // the state overlay, a child widget over the GL picture
+  std::vector<QLabel*> labels_;    // the scene's labels (bomb and tile countdowns), children too
 };
 
 }  // namespace styleirl::studio
