@@ -47,7 +47,12 @@ import_helper::HelperOptions default_import_options() {
   import_helper::HelperOptions o;
   QString program = qEnvironmentVariable("STYLEIRL_CLI");
   if (program.isEmpty()) {
-    program = QDir(QCoreApplication::applicationDirPath()).filePath(QStringLiteral("styleirl"));
+    // Beside this program; without a QCoreApplication (the library's plain tests) Qt cannot
+    // say where that is, so ask the kernel.
+    const QString self = QFileInfo(QStringLiteral("/proc/self/exe")).canonicalFilePath();
+    const QString dir = QCoreApplication::instance() ? QCoreApplication::applicationDirPath()
+                                                     : QFileInfo(self).absolutePath();
+    program = QDir(dir).filePath(QStringLiteral("styleirl"));
   }
   o.command = {program.toStdString()};
   return o;

@@ -20,7 +20,7 @@ struct LibraryRequest {
   bool mirror = false;
   double graph_threshold_m = 0.1;
   import_helper::HelperOptions importer = default_import_options();
-  ImportProgress progress;  // as each file starts, on the importing threads
+  ImportProgress progress = {};  // as each file starts, on the importing threads
 };
 
 class MotionWorker : public QObject {
