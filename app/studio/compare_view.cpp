@@ -99,9 +99,7 @@ void CompareView::show_b(const PreviewResultPtr& b) {
     b_view_->set_environment(shapes_of(b->mdp->environment()));
   }
   b_view_->set_preview(b);
-  const bool shown = b && a_is_preview_;
-  b_playback_->set_path(shown ? b->path : nullptr, shown ? b->clips : QVector<int>(),
-                        shown ? b->label : QString());
+  show_b_take(b && a_is_preview_);
   update_duration();
   update_cross_paths();
   sync_time();
@@ -131,11 +129,21 @@ void CompareView::set_a_is_preview(bool on) {
   if (on == a_is_preview_) return;
   a_is_preview_ = on;
   // Beside a recording or a clip from the browser B has nothing to match: it waits, empty.
-  const bool shown = on && b_;
-  b_playback_->set_path(shown ? b_->path : nullptr, shown ? b_->clips : QVector<int>(),
-                        shown ? b_->label : QString());
+  show_b_take(on && b_);
   update_duration();
   sync_time();
+}
+
+void CompareView::show_b_take(bool shown) {
+  b_playback_->set_path(shown ? b_->path : nullptr, shown ? b_->clips : QVector<int>(),
+                        shown ? b_->label : QString());
+  // B's bombs and floor tiles, drawn from its own rollout's states as A's are.
+  std::vector<StateId> states;
+  if (shown) {
+    for (const Step& step : b_->trajectory.steps) states.push_back(step.state);
+  }
+  b_view_->set_shown_states(shown ? b_->mdp : nullptr, states,
+                            shown ? b_playback_->path().get() : nullptr);
 }
 
 void CompareView::update_duration() {

@@ -61,6 +61,8 @@ class CompareView : public QWidget {
   void show_a(const styleirl::studio::PreviewResultPtr& a);
 
  private:
+  // B's take in B's playback (and its hazards in B's viewport), or nothing when !shown.
+  void show_b_take(bool shown);
   void sync_time();
   void sync_cameras(bool from_a);
   // B shows the overlays and the state label as the window's viewport does.
