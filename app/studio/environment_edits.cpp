@@ -39,16 +39,11 @@ double start_half_size(const Environment& env) { return std::max(0.2, env.charac
 
 }  // namespace
 
-void ItemGeometry::set_centre(double x, double z) {
-  const double w = width(), d = depth();
-  min_x = x - 0.5 * w;
-  max_x = x + 0.5 * w;
-  min_z = z - 0.5 * d;
-  max_z = z + 0.5 * d;
-}
+void ItemGeometry::set_centre(double x, double z) { place(x, z, width(), depth()); }
 
-void ItemGeometry::set_size(double w, double d) {
-  const double x = centre_x(), z = centre_z();
+void ItemGeometry::set_size(double w, double d) { place(centre_x(), centre_z(), w, d); }
+
+void ItemGeometry::place(double x, double z, double w, double d) {
   min_x = x - 0.5 * w;
   max_x = x + 0.5 * w;
   min_z = z - 0.5 * d;

@@ -40,6 +40,8 @@ struct ItemGeometry {
   void set_centre(double x, double z);
   // Keeps the centre, sets the size.
   void set_size(double width, double depth);
+  // The box of that centre and size.
+  void place(double x, double z, double width, double depth);
 };
 
 // "obstacle 'crate west'", "the goal", "start 2", "tile 'tile 0,0'".

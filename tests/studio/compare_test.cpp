@@ -124,19 +124,7 @@ class CompareTest : public QObject {
     const QString path = dir_.filePath(QStringLiteral("compare.styleirl"));
     QString error;
     if (!write_project(d, path, &error)) return nullptr;
-    window_ = std::make_unique<MainWindow>();
-    window_->set_interactive(false);
-    window_->resize(1500, 920);
-    window_->show();
-    if (!QTest::qWaitForWindowExposed(window_.get())) return nullptr;
-    window_->activateWindow();
-    if (!QTest::qWaitForWindowActive(window_.get()) || !window_->open_project(path)) {
-      return nullptr;
-    }
-    MainWindow& w = *window_;
-    if (!QTest::qWaitFor([&] { return w.preview()->current() && !w.preview()->busy(); }, 90000)) {
-      return nullptr;
-    }
+    window_ = project_window(path);
     return window_.get();
   }
 

@@ -15,6 +15,7 @@
 
 #include "app/studio/main_window.h"
 #include "app/studio/playback.h"
+#include "app/studio/preview_controller.h"
 #include "app/studio/studio_app.h"
 
 namespace styleirl::studio::testing {
@@ -52,6 +53,23 @@ inline std::unique_ptr<MainWindow> demo_window() {
   if (!QTest::qWaitForWindowExposed(w.get()) || !w->open_demo()) return nullptr;
   // The demo previews a style: its MDP is built and solved first (seconds on a busy machine).
   if (!QTest::qWaitFor([&] { return w->playback()->path() != nullptr; }, 90000)) return nullptr;
+  return w;
+}
+
+// A shown, active window, without prompts, on the project at path, its first preview solved;
+// null when any of that fails.
+inline std::unique_ptr<MainWindow> project_window(const QString& path) {
+  auto w = std::make_unique<MainWindow>();
+  w->set_interactive(false);
+  w->resize(1500, 920);
+  w->show();
+  if (!QTest::qWaitForWindowExposed(w.get())) return nullptr;
+  w->activateWindow();
+  if (!QTest::qWaitForWindowActive(w.get()) || !w->open_project(path)) return nullptr;
+  MainWindow* m = w.get();
+  if (!QTest::qWaitFor([m] { return m->preview()->current() && !m->preview()->busy(); }, 90000)) {
+    return nullptr;
+  }
   return w;
 }
 
